@@ -1,0 +1,1 @@
+"""rclpy nodes: thin classes that wire topics and parameters to the ROS-free core."""
