@@ -182,7 +182,7 @@ class TWBRModel:
     ) -> np.ndarray:
         """State derivative at ``state`` with wheel torques held (saturated) and a wrench."""
         out = np.empty(N_STATE)
-        tl, tr = saturate(tau_l, self.torque_limit), saturate(tau_r, self.torque_limit)
+        tl, tr = float(saturate(tau_l, self.torque_limit)), float(saturate(tau_r, self.torque_limit))
         self._deriv(
             np.asarray(state, dtype=float), out, tl, tr, np.asarray(wrench.force, float),
             np.asarray(wrench.moment, float), float(wrench.height), self._p, self._linear,
@@ -201,10 +201,10 @@ class TWBRModel:
         if duration <= 0:
             return np.array(state, dtype=float)
         n = max(1, int(math.ceil(duration / self.physics_dt - 1e-9)))
-        tl, tr = saturate(tau_l, self.torque_limit), saturate(tau_r, self.torque_limit)
+        tl, tr = float(saturate(tau_l, self.torque_limit)), float(saturate(tau_r, self.torque_limit))
         return self._integrate(
             np.asarray(state, dtype=float), tl, tr, np.asarray(wrench.force, float),
-            np.asarray(wrench.moment, float), float(wrench.height), self._p, duration / n, n, self._linear,
+            np.asarray(wrench.moment, float), float(wrench.height), self._p, float(duration / n), n, self._linear,
         )
 
     def energy(self, state: np.ndarray) -> float:

@@ -1,0 +1,81 @@
+"""``twbr``: the project's command-line tools (``twbr --help`` lists them)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+
+def _cmd_scenarios(ns: argparse.Namespace) -> int:
+    from twbr_ros.scenario import list_scenarios
+
+    for s in list_scenarios():
+        first = s.description.split(". ")[0]
+        print(f"{s.name:12s} {s.duration:6.1f} s  {first}")
+    return 0
+
+
+def _print_result(res, as_json: bool) -> None:
+    if as_json:
+        print(json.dumps({"scenario": res.scenario, "passed": res.passed, "real_time_factor": res.real_time_factor, **res.summary}))
+        return
+    s = res.summary
+    print(f"scenario {res.scenario}: {'PASS' if res.passed else 'FAIL'}  (domain {res.domain_id}, {res.sim_time:.2f} s sim in {res.wall_time:.2f} s wall, {res.real_time_factor:.1f}x real time)")
+    if "fell" in s and "reached" not in s:
+        if s["fell"]:
+            print(f"  fell {s['fall_direction']} at t = {s['fall_time']:.3f} s (pitch {s['pitch_at_end']:+.3f} rad); the axle rolled {s['rolled']:+.3f} m")
+        else:
+            print(f"  stayed up; pitch at the end {s['pitch_at_end']:+.3f} rad, rolled {s['rolled']:+.3f} m")
+
+
+def _cmd_run(ns: argparse.Namespace) -> int:
+    from twbr_ros.runner import run_scenario
+    from twbr_ros.scenario import load_scenario
+
+    scn = load_scenario(ns.scenario)
+    res = run_scenario(scn, seed=ns.seed, realtime=ns.realtime, out_dir=Path(ns.out) if ns.out else None)
+    _print_result(res, ns.json)
+    return 0 if res.passed else 1
+
+
+def _cmd_demo(ns: argparse.Namespace) -> int:
+    ns.scenario, ns.seed, ns.realtime, ns.out, ns.json = "fall", 0, False, None, False
+    return _cmd_run(ns)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="twbr", description="twbr_ros tools: run thesis scenarios and more.")
+    sub = ap.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("scenarios", help="list the scenarios in config/scenarios")
+    p.set_defaults(func=_cmd_scenarios)
+    p = sub.add_parser("run", help="run a scenario: every node its own process, lockstep by default")
+    p.add_argument("scenario", help="scenario name (twbr scenarios) or path to a scenario YAML")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--realtime", action="store_true", help="run on the wall clock instead of lockstep")
+    p.add_argument("--out", help="directory for the run's parameter files and node logs")
+    p.add_argument("--json", action="store_true", help="print the summary as one JSON line")
+    p.set_defaults(func=_cmd_run)
+    p = sub.add_parser("demo", help="the README's demo scenario")
+    p.set_defaults(func=_cmd_demo)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    from twbr_ros.netdefaults import apply_network_defaults
+    from twbr_ros.scenario import ScenarioError
+
+    apply_network_defaults()
+    ns = build_parser().parse_args(argv)
+    try:
+        return int(ns.func(ns))
+    except (ScenarioError, FileNotFoundError) as err:
+        print(f"twbr: {err}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
