@@ -176,6 +176,13 @@ class TWBRModel:
         self._p = self.params.as_tuple()
         self._deriv, self._integrate = kernels(self.compiled)
         self._linear = self.model == "linearized"
+        self._zero3 = np.zeros(3)
+        self._inv_dt = 1.0 / self.physics_dt
+
+    def _wrench_arrays(self, wrench: Wrench) -> tuple[np.ndarray, np.ndarray, float]:
+        if wrench is ZERO_WRENCH:
+            return self._zero3, self._zero3, 0.0
+        return np.asarray(wrench.force, float), np.asarray(wrench.moment, float), float(wrench.height)
 
     def derivative(
         self, state: np.ndarray, tau_l: float = 0.0, tau_r: float = 0.0, wrench: Wrench = ZERO_WRENCH
@@ -183,10 +190,8 @@ class TWBRModel:
         """State derivative at ``state`` with wheel torques held (saturated) and a wrench."""
         out = np.empty(N_STATE)
         tl, tr = float(saturate(tau_l, self.torque_limit)), float(saturate(tau_r, self.torque_limit))
-        self._deriv(
-            np.asarray(state, dtype=float), out, tl, tr, np.asarray(wrench.force, float),
-            np.asarray(wrench.moment, float), float(wrench.height), self._p, self._linear,
-        )
+        f, m, h = self._wrench_arrays(wrench)
+        self._deriv(np.asarray(state, dtype=float), out, tl, tr, f, m, h, self._p, self._linear)
         return out
 
     def step(
@@ -200,12 +205,11 @@ class TWBRModel:
         """Integrate ``duration`` seconds with the inputs held, in RK4 steps of at most physics_dt."""
         if duration <= 0:
             return np.array(state, dtype=float)
-        n = max(1, int(math.ceil(duration / self.physics_dt - 1e-9)))
-        tl, tr = float(saturate(tau_l, self.torque_limit)), float(saturate(tau_r, self.torque_limit))
-        return self._integrate(
-            np.asarray(state, dtype=float), tl, tr, np.asarray(wrench.force, float),
-            np.asarray(wrench.moment, float), float(wrench.height), self._p, float(duration / n), n, self._linear,
-        )
+        n = max(1, math.ceil(duration * self._inv_dt - 1e-9))
+        lim = self.torque_limit
+        tl, tr = float(saturate(tau_l, lim)), float(saturate(tau_r, lim))
+        f, m, h = self._wrench_arrays(wrench)
+        return self._integrate(state, tl, tr, f, m, h, self._p, duration / n, n, self._linear)
 
     def energy(self, state: np.ndarray) -> float:
         """Total mechanical energy [J]."""

@@ -1,0 +1,15 @@
+"""``make bench``: every benchmark under bench/, one after another."""
+
+from __future__ import annotations
+
+import runpy
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+
+if __name__ == "__main__":
+    sys.path.insert(0, str(HERE))
+    for script in sorted(HERE.glob("bench_*.py")):
+        print(f"== {script.name}")
+        runpy.run_path(str(script), run_name="__main__")
