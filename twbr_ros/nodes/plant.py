@@ -174,7 +174,7 @@ class PlantNode(Node):
     def _reject(self, key: str, reason: str) -> None:
         self.counts[key] += 1
         self.last_rejection = reason
-        self.get_logger().warn(f"rejected {key.split('_')[1][:-1]} ({self.counts[key]} so far): {reason}", throttle_duration_sec=1.0)
+        self.get_logger().warning(f"rejected {key.split('_')[1][:-1]} ({self.counts[key]} so far): {reason}", throttle_duration_sec=1.0)
 
     def _on_command(self, msg: JointState) -> None:
         try:
@@ -220,7 +220,7 @@ class PlantNode(Node):
         if self.command is not None and not self.timed_out:
             self.counts["command_timeouts"] += 1
             self.timed_out = True
-            self.get_logger().warn(f"joint_command older than {timeout:g} s: applying zero torque")
+            self.get_logger().warning(f"joint_command older than {timeout:g} s: applying zero torque")
             self._publish_diagnostics()
         return (0.0, 0.0)
 
@@ -272,7 +272,7 @@ class PlantNode(Node):
                 self._begin_step()  # start-up: subscribers may not have matched yet; ask again
                 return
             self.counts["deadline_misses"] += 1
-            self.get_logger().warn(
+            self.get_logger().warning(
                 f"lockstep deadline miss at t={self.k * self.period_ns / 1e9:.3f} s waiting for {sorted(self.waiting)}",
                 throttle_duration_sec=1.0,
             )
