@@ -43,7 +43,8 @@ class APFConfig:
     influence: float = 1.0  # [m] repulsion acts within this distance of an obstacle's surface
     k_rep: float = 1.0  # repulsive gain
     vortex: bool = True  # tangential field around obstacles (local-minimum remedy)
-    goal_tolerance: float = 0.25  # [m] "goal reached"
+    goal_tolerance: float = 0.25  # [m] "goal reached": stop
+    release_distance: float = 1.0  # [m] drive again once this far from a reached goal
     align_speed: bool = False  # scale forward speed by max(cos(yaw error), 0)
 
     @property
@@ -97,10 +98,12 @@ class APFPlanner:
     cfg: APFConfig = field(default_factory=APFConfig)
     _yaw_d: float | None = None
     _yaw: float | None = None
+    _arrived: bool = False
 
     def reset(self) -> None:
         self._yaw_d = None
         self._yaw = None
+        self._arrived = False
 
     @staticmethod
     def _wind(prev: float | None, angle: float) -> float:
@@ -114,6 +117,13 @@ class APFPlanner:
         self._yaw = self._wind(self._yaw, yaw)
         ex, ey = gx - x, gy - y
         dist = math.hypot(ex, ey)
+        # Arrival: stop inside the tolerance and stay stopped until farther than release_distance.
+        if dist <= self.cfg.goal_tolerance:
+            self._arrived = True
+        elif dist > self.cfg.release_distance:
+            self._arrived = False
+        if self._arrived:
+            return Setpoint(0.0, 0.0, self._yaw_d if self._yaw_d is not None else self._yaw, dist, True)
         fx, fy = attractive(ex, ey, self.cfg)
         rx, ry = repulsive(x, y, self.cfg)
         fx, fy = fx + rx, fy + ry

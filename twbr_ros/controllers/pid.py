@@ -41,7 +41,7 @@ class PID:
         self.integral = 0.0
 
 
-GAIN_KEYS = ("pitch_kp", "pitch_ki", "pitch_kd", "velocity_kp", "velocity_ki", "velocity_kd", "yaw_kp", "yaw_ki", "yaw_kd", "max_pitch")
+GAIN_KEYS = ("pitch_kp", "pitch_ki", "pitch_kd", "velocity_kp", "velocity_ki", "velocity_kd", "yaw_kp", "yaw_ki", "yaw_kd", "max_pitch", "max_accel", "pitch_ref_tau")
 
 
 @register("pid")
@@ -61,20 +61,29 @@ class PIDController(Controller):
         self.velocity = PID(g["velocity_kp"], g["velocity_ki"], g["velocity_kd"], g["max_pitch"])
         phi_lim = robot.d * torque_limit if torque_limit > 0 else math.inf
         self.yaw = PID(g["yaw_kp"], g["yaw_ki"], g["yaw_kd"], phi_lim)
+        self.max_accel = g["max_accel"]
+        self.pitch_ref_tau = g["pitch_ref_tau"]
         self._v_prev: float | None = None
         self._yr_prev: float | None = None
+        self._v_ref = 0.0
+        self._pitch_ref = 0.0
 
     def reset(self) -> None:
         for loop in (self.pitch, self.velocity, self.yaw):
             loop.reset()
         self._v_prev = self._yr_prev = None
+        self._v_ref = self._pitch_ref = 0.0
 
     def compute(self, meas: Measurement, ref: Reference) -> tuple[float, float]:
         dt = self.dt
         v_rate = 0.0 if self._v_prev is None else (meas.v - self._v_prev) / dt
         yr_rate = 0.0 if self._yr_prev is None else (meas.yaw_rate - self._yr_prev) / dt
         self._v_prev, self._yr_prev = meas.v, meas.yaw_rate
-        pitch_ref = self.velocity.update(ref.v - meas.v, v_rate, dt)
-        u = self.pitch.update(meas.pitch - pitch_ref, -meas.pitch_rate, dt)
+        step = self.max_accel * dt  # slew-limit the speed setpoint (as diff_drive_controller does)
+        self._v_ref += min(max(ref.v - self._v_ref, -step), step)
+        target = self.velocity.update(self._v_ref - meas.v, v_rate, dt)
+        a = dt / (self.pitch_ref_tau + dt)  # first-order filter on the pitch setpoint
+        self._pitch_ref += a * (target - self._pitch_ref)
+        u = self.pitch.update(meas.pitch - self._pitch_ref, -meas.pitch_rate, dt)
         phi = self.yaw.update(ref.yaw_rate - meas.yaw_rate, yr_rate, dt)
         return self.split(u, phi)
