@@ -18,6 +18,9 @@ def ros_wheels(distro: str) -> list[str]:
 
 NODES = {
     "twbr-plant": "twbr_ros.nodes.plant:main",
+    "twbr-controller": "twbr_ros.nodes.controller:main",
+    "twbr-planner": "twbr_ros.nodes.planner:main",
+    "twbr-odometry": "twbr_ros.nodes.odometry:main",
 }
 
 setup(

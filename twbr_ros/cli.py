@@ -17,13 +17,24 @@ def _cmd_scenarios(ns: argparse.Namespace) -> int:
     return 0
 
 
+def _fmt(x, unit: str = "", spec: str = ".3f") -> str:
+    return "-" if x is None else f"{x:{spec}}{unit}"
+
+
 def _print_result(res, as_json: bool) -> None:
     if as_json:
-        print(json.dumps({"scenario": res.scenario, "passed": res.passed, "real_time_factor": res.real_time_factor, **res.summary}))
+        print(json.dumps({"scenario": res.scenario, "controller": res.controller, "passed": res.passed, "failures": res.failures, "real_time_factor": res.real_time_factor, **res.summary}))
         return
     s = res.summary
-    print(f"scenario {res.scenario}: {'PASS' if res.passed else 'FAIL'}  (domain {res.domain_id}, {res.sim_time:.2f} s sim in {res.wall_time:.2f} s wall, {res.real_time_factor:.1f}x real time)")
-    if "fell" in s and "reached" not in s:
+    ctl = f" with {res.controller}" if res.controller else ""
+    print(f"scenario {res.scenario}{ctl}: {'PASS' if res.passed else 'FAIL'}  (domain {res.domain_id}; {s.get('sim_time', 0):.2f} s sim in {res.wall_time:.2f} s wall: {res.real_time_factor:.1f}x real time)")
+    for f in res.failures:
+        print(f"  failed: {f}")
+    if "reached" in s:
+        print(f"  reached: {'yes' if s['reached'] else 'no'}   time to reach: {_fmt(s['time_to_reach'], ' s', '.2f')}   final distance: {s['final_distance']:.3f} m")
+        print(f"  max |pitch|: {s['max_abs_pitch']:.4f} rad   fell: {'yes at ' + _fmt(s['fall_time'], ' s', '.2f') if s['fell'] else 'no'}")
+        print(f"  RMS forward-speed error: {_fmt(s.get('rms_speed_error'), ' m/s')}   RMS yaw-rate error: {_fmt(s.get('rms_yaw_rate_error'), ' rad/s')}")
+    elif "fell" in s:
         if s["fell"]:
             print(f"  fell {s['fall_direction']} at t = {s['fall_time']:.3f} s (pitch {s['pitch_at_end']:+.3f} rad); the axle rolled {s['rolled']:+.3f} m")
         else:
@@ -35,13 +46,13 @@ def _cmd_run(ns: argparse.Namespace) -> int:
     from twbr_ros.scenario import load_scenario
 
     scn = load_scenario(ns.scenario)
-    res = run_scenario(scn, seed=ns.seed, realtime=ns.realtime, out_dir=Path(ns.out) if ns.out else None)
+    res = run_scenario(scn, controller=ns.controller, seed=ns.seed, realtime=ns.realtime, out_dir=Path(ns.out) if ns.out else None)
     _print_result(res, ns.json)
     return 0 if res.passed else 1
 
 
 def _cmd_demo(ns: argparse.Namespace) -> int:
-    ns.scenario, ns.seed, ns.realtime, ns.out, ns.json = "fall", 0, False, None, False
+    ns.scenario, ns.controller, ns.seed, ns.realtime, ns.out, ns.json = "fall", None, 0, False, None, False
     return _cmd_run(ns)
 
 
@@ -52,6 +63,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_scenarios)
     p = sub.add_parser("run", help="run a scenario: every node its own process, lockstep by default")
     p.add_argument("scenario", help="scenario name (twbr scenarios) or path to a scenario YAML")
+    p.add_argument("--controller", help="control law (default: the scenario's), e.g. pid")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--realtime", action="store_true", help="run on the wall clock instead of lockstep")
     p.add_argument("--out", help="directory for the run's parameter files and node logs")

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
 
@@ -59,3 +59,66 @@ def summarize_fall(traj: Trajectory, fall_limit: float = 1.0) -> dict[str, Any]:
         "rolled": float(traj.x[i] - traj.x[0]),
         "samples": int(len(traj.t)),
     }
+
+
+@dataclass(frozen=True)
+class Commands:
+    """Setpoints the controller was given: (t, v, yaw_rate) rows."""
+
+    t: np.ndarray
+    v: np.ndarray
+    yaw_rate: np.ndarray
+
+    @classmethod
+    def from_samples(cls, samples: Sequence[Sequence[float]]) -> "Commands":
+        a = np.asarray(samples, dtype=float).reshape(-1, 3)
+        a = a[np.argsort(a[:, 0], kind="stable")]
+        return cls(a[:, 0], a[:, 1], a[:, 2])
+
+
+def _held(cmd_t: np.ndarray, cmd_val: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Zero-order hold of a setpoint series sampled at ``t`` (0 before the first setpoint)."""
+    idx = np.searchsorted(cmd_t, t, side="right") - 1
+    out = np.where(idx >= 0, cmd_val[np.clip(idx, 0, None)], 0.0) if len(cmd_t) else np.zeros_like(t)
+    return out
+
+
+def summarize_run(
+    traj: Trajectory,
+    cmds: Commands | None = None,
+    target: Callable[[float], tuple[float, float]] | None = None,
+    tolerance: float = 0.25,
+    fall_limit: float = 1.0,
+    duration: float | None = None,
+) -> dict[str, Any]:
+    """The scenario summary: reached, time to reach, final distance, max |pitch|, RMS tracking
+    errors of forward speed and yaw rate against the setpoints, fell."""
+    if len(traj.t) == 0:
+        raise ValueError("no ground-truth samples")
+    t0 = traj.t[0]
+    keep = traj.t - t0 <= (duration if duration is not None else math.inf) + 1e-9
+    t, x, y, pitch = traj.t[keep], traj.x[keep], traj.y[keep], traj.pitch[keep]
+    out: dict[str, Any] = {}
+    fallen = np.abs(pitch) > fall_limit
+    out["fell"] = bool(fallen.any())
+    out["fall_time"] = float(t[int(np.argmax(fallen))] - t0) if fallen.any() else None
+    out["max_abs_pitch"] = float(np.max(np.abs(pitch)))
+    if target is not None:
+        tx, ty = np.array([target(ti - t0) for ti in t]).T
+        dist = np.hypot(tx - x, ty - y)
+        hit = dist <= tolerance
+        out["reached"] = bool(hit.any())
+        out["time_to_reach"] = float(t[int(np.argmax(hit))] - t0) if hit.any() else None
+        out["final_distance"] = float(dist[-1])
+        out["min_distance"] = float(dist.min())
+    if cmds is not None and len(cmds.t):
+        v_ref = _held(cmds.t, cmds.v, t)
+        r_ref = _held(cmds.t, cmds.yaw_rate, t)
+        active = t >= cmds.t[0]
+        ev = (v_ref - traj.v[keep])[active]
+        er = (r_ref - traj.yaw_rate[keep])[active]
+        out["rms_speed_error"] = float(np.sqrt(np.mean(ev**2))) if ev.size else None
+        out["rms_yaw_rate_error"] = float(np.sqrt(np.mean(er**2))) if er.size else None
+    out["sim_time"] = float(t[-1] - t0)
+    out["samples"] = int(len(t))
+    return out

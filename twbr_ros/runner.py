@@ -1,6 +1,6 @@
 """The launch-free scenario runner behind ``twbr run``: every node as its own process through its
 entry point, on a leased ROS_DOMAIN_ID, lockstep by default; an in-process observer collects what
-the summary needs, then every started process is stopped by PID."""
+the summary needs, then every started process is stopped by PID (SIGINT, then SIGKILL)."""
 
 from __future__ import annotations
 
@@ -11,28 +11,35 @@ import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 import yaml
 
-from twbr_ros.metrics import Trajectory, odom_sample, summarize_fall
+from twbr_ros.metrics import Commands, Trajectory, odom_sample, summarize_fall, summarize_run
+from twbr_ros.planner import circle_target
 from twbr_ros.procs import ProcessGroup, allocate_domain_id, node_env
+from twbr_ros.resources import config_path
 from twbr_ros.scenario import NODE_EXECUTABLES, Scenario
+
+ODOM_RATE = 50.0  # [Hz] odometry -> planner -> cmd_vel rate in scenario runs
 
 
 @dataclass
 class RunResult:
     scenario: str
+    controller: str | None
     summary: dict[str, Any]
     passed: bool
+    failures: list[str]
     wall_time: float
-    sim_time: float
     domain_id: int
+    out_dir: Path
     return_codes: dict[str, int | None] = field(default_factory=dict)
 
     @property
     def real_time_factor(self) -> float:
-        return self.sim_time / self.wall_time if self.wall_time > 0 else math.inf
+        sim = self.summary.get("sim_time", 0.0)
+        return sim / self.wall_time if self.wall_time > 0 else math.inf
 
 
 def executable(name: str) -> str:
@@ -47,51 +54,101 @@ def executable(name: str) -> str:
     return found
 
 
-def _node_params(scn: Scenario, realtime: bool, seed: int) -> dict[str, dict[str, Any]]:
+def node_parameters(scn: Scenario, controller: str | None, realtime: bool, seed: int) -> dict[str, dict[str, Any]]:
+    """Each node's parameters: the scenario's, plus the wiring a lockstep run needs."""
+    nodes = scn.nodes
+    has_planner = "planner" in nodes and "odometry" in nodes
     out: dict[str, dict[str, Any]] = {}
-    for node, params in scn.nodes.items():
+    for node, params in nodes.items():
         p = dict(params)
         if node == "plant":
             p.setdefault("mode", "realtime" if realtime else "lockstep")
-            p.setdefault("max_sim_time", float(scn.duration) if not realtime else 0.0)
-            p.setdefault("wait_for_subscribers", ["ground_truth/odom"])
+            p.setdefault("max_sim_time", 0.0 if realtime else float(scn.duration))
             p.setdefault("seed", seed)
+            pubs = ["joint_command"] if "controller" in nodes else []
+            subs = ["ground_truth/odom"]
+            if has_planner:
+                pubs += ["cmd_vel", "odom"]
+            if "controller" in nodes:
+                subs += ["imu", "joint_states"]
+            p.setdefault("wait_for_publishers", pubs or [""])
+            p.setdefault("wait_for_subscribers", subs)
         else:
             p.setdefault("use_sim_time", not realtime)
+        if node == "controller":
+            p.setdefault("controller", controller or scn.controller)
+            if has_planner:
+                p.setdefault("cmd_vel_stamped", True)
+                p.setdefault("lockstep_cmd_period", 0.0 if realtime else 1.0 / ODOM_RATE)
+        if node == "planner":
+            p.setdefault("stamped", "controller" in nodes)
+        if node == "odometry":
+            p.setdefault("publish_rate", ODOM_RATE)
         out[node] = p
     return out
 
 
-def run_scenario(scn: Scenario, seed: int = 0, realtime: bool = False, out_dir: Path | None = None, wall_timeout: float | None = None) -> RunResult:
-    """Run ``scn`` and return its summary; raises nothing for a robot that fails, only for setup."""
+def target_function(planner: dict[str, Any]) -> Callable[[float], tuple[float, float]]:
+    """The planner's target as a function of sim time, from its parameters (and its defaults)."""
+    defaults = yaml.safe_load(config_path("planner.yaml").read_text())["planner"]["ros__parameters"]
+    p = {**defaults, **planner}
+    if p["target"] == "circle":
+        c = p["circle_center"]
+        return lambda t: circle_target(t, c[0], c[1], p["circle_radius"], p["circle_speed"], p["circle_phase"])
+    gx, gy = float(p["goal_x"]), float(p["goal_y"])
+    return lambda t: (gx, gy)
+
+
+def run_scenario(
+    scn: Scenario,
+    controller: str | None = None,
+    seed: int = 0,
+    realtime: bool = False,
+    out_dir: Path | None = None,
+    wall_timeout: float | None = None,
+) -> RunResult:
+    """Run ``scn``; a robot that fails is a result, not an exception."""
     import rclpy
+    from geometry_msgs.msg import Twist, TwistStamped
+    from nav_msgs.msg import Odometry
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.node import Node
-    from nav_msgs.msg import Odometry
 
     from twbr_ros.nodes.plant import SENSOR_QOS
 
-    params = _node_params(scn, realtime, seed)
+    params = node_parameters(scn, controller, realtime, seed)
     work = Path(out_dir) if out_dir else Path(tempfile.mkdtemp(prefix=f"twbr-{scn.name}-"))
     work.mkdir(parents=True, exist_ok=True)
+    samples: list[tuple[float, ...]] = []
+    cmds: list[tuple[float, float, float]] = []
+    walls: list[float] = []
     with allocate_domain_id() as lease:
-        env = node_env(lease.domain_id)
         ctx = rclpy.Context()
         rclpy.init(context=ctx, domain_id=lease.domain_id)
         observer = Node("twbr_run_observer", context=ctx)
-        samples: list[tuple[float, ...]] = []
 
         def on_gt(msg: Odometry) -> None:
             p, o, tw = msg.pose.pose.position, msg.pose.pose.orientation, msg.twist.twist
             t = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+            walls.append(time.monotonic())
             samples.append(odom_sample(t, (p.x, p.y, p.z), (o.x, o.y, o.z, o.w), (tw.linear.x, tw.linear.y, tw.linear.z), (tw.angular.x, tw.angular.y, tw.angular.z)))
 
         observer.create_subscription(Odometry, "ground_truth/odom", on_gt, SENSOR_QOS)
+        if "planner" in params:
+            if params["planner"].get("stamped"):
+                observer.create_subscription(
+                    TwistStamped, "cmd_vel",
+                    lambda m: cmds.append((m.header.stamp.sec + m.header.stamp.nanosec * 1e-9, m.twist.linear.x, m.twist.angular.z)), 10,
+                )
+            else:
+                observer.create_subscription(
+                    Twist, "cmd_vel", lambda m: cmds.append((samples[-1][0] if samples else 0.0, m.linear.x, m.angular.z)), 10
+                )
         ex = SingleThreadedExecutor(context=ctx)
         ex.add_node(observer)
-        group = ProcessGroup(env=env, log_dir=work / "logs")
+        group = ProcessGroup(env=node_env(lease.domain_id), log_dir=work / "logs")
+        limit = wall_timeout if wall_timeout is not None else max(120.0, 3.0 * scn.duration + 60.0)
         t0 = time.monotonic()
-        limit = wall_timeout if wall_timeout is not None else max(60.0, 3.0 * scn.duration + 30.0)
         try:
             for node, p in params.items():
                 pfile = work / f"{node}.params.yaml"
@@ -104,18 +161,36 @@ def run_scenario(scn: Scenario, seed: int = 0, realtime: bool = False, out_dir: 
                     break
                 if realtime and samples and samples[-1][0] - samples[0][0] >= scn.duration:
                     break
+                dead = [m.name for m in group.procs if m.proc.poll() is not None and m.name != "plant"]
+                if dead and not samples:
+                    break
             for _ in range(20):  # drain what is still queued
                 ex.spin_once(timeout_sec=0.01)
         finally:
-            wall = time.monotonic() - t0
             codes = group.stop()
             ex.shutdown()
             observer.destroy_node()
             rclpy.try_shutdown(context=ctx)
+    failures: list[str] = []
+    if not samples:
+        failures.append("no ground truth received (see the node logs in " + str(work / "logs") + ")")
+        return RunResult(scn.name, params.get("controller", {}).get("controller"), {}, False, failures, 0.0, lease.domain_id, work, codes)
     traj = Trajectory.from_samples(samples)
     fall_limit = float(params.get("plant", {}).get("fall_limit", 1.0))
-    summary = summarize_fall(traj, fall_limit)
-    sim_time = float(traj.t[-1] - traj.t[0]) if len(traj.t) else 0.0
+    wall = walls[-1] - walls[0] if len(walls) > 1 else 0.0
     expect = scn.expect
-    passed = summary["fell"] == bool(expect.get("fall", False))
-    return RunResult(scn.name, summary, passed, wall, sim_time, lease.domain_id, codes)
+    if "planner" in params:
+        summary = summarize_run(
+            traj, Commands.from_samples(cmds) if cmds else None, target_function(params["planner"]),
+            float(expect.get("reach", 0.25)), fall_limit, scn.duration,
+        )
+        if not summary["reached"]:
+            failures.append(f"target not reached (closest {summary['min_distance']:.3f} m > {expect.get('reach', 0.25)} m)")
+    else:
+        summary = summarize_fall(traj, fall_limit)
+        summary["sim_time"] = float(traj.t[-1] - traj.t[0])
+    if "max_pitch" in expect and summary.get("max_abs_pitch", 0.0) >= float(expect["max_pitch"]):
+        failures.append(f"|pitch| reached {summary['max_abs_pitch']:.3f} rad (limit {expect['max_pitch']})")
+    if bool(expect.get("fall", False)) != summary["fell"]:
+        failures.append("robot fell" if summary["fell"] else "robot did not fall")
+    return RunResult(scn.name, params.get("controller", {}).get("controller"), summary, not failures, failures, wall, lease.domain_id, work, codes)

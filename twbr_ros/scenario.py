@@ -11,7 +11,12 @@ import yaml
 
 from twbr_ros.resources import config_path
 
-NODE_EXECUTABLES = {"plant": "twbr-plant"}
+NODE_EXECUTABLES = {
+    "plant": "twbr-plant",
+    "odometry": "twbr-odometry",
+    "planner": "twbr-planner",
+    "controller": "twbr-controller",
+}
 
 
 class ScenarioError(ValueError):
@@ -25,6 +30,7 @@ class Scenario:
     duration: float
     nodes: dict[str, dict[str, Any]]
     expect: dict[str, Any] = field(default_factory=dict)
+    controller: str = "pid"
     path: Path | None = None
 
 
@@ -50,7 +56,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         raise ScenarioError(f"{path}: not valid YAML ({err})") from err
     if not isinstance(data, dict):
         raise ScenarioError(f"{path}: expected a mapping")
-    unknown = set(data) - {"name", "description", "duration", "nodes", "expect"}
+    unknown = set(data) - {"name", "description", "duration", "nodes", "expect", "controller"}
     if unknown:
         raise ScenarioError(f"{path}: unknown keys {sorted(unknown)}")
     try:
@@ -71,5 +77,6 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         duration=duration,
         nodes={k: dict(v or {}) for k, v in nodes.items()},
         expect=dict(data.get("expect") or {}),
+        controller=str(data.get("controller", "pid")),
         path=path,
     )

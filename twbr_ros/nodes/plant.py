@@ -267,10 +267,10 @@ class PlantNode(Node):
             self._graph_wall = -math.inf
             self._begin_step()
             return
+        if self.waiting and self.k == 0 and self.command is None and wall - self.published_wall > 0.25:
+            self._begin_step()  # start-up: subscribers may not have matched yet; ask again
+            return
         if self.waiting and wall - self.published_wall > self.p["lockstep_timeout"]:
-            if self.k == 0 and self.command is None:
-                self._begin_step()  # start-up: subscribers may not have matched yet; ask again
-                return
             self.counts["deadline_misses"] += 1
             self.get_logger().warning(
                 f"lockstep deadline miss at t={self.k * self.period_ns / 1e9:.3f} s waiting for {sorted(self.waiting)}",
