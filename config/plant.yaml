@@ -14,6 +14,7 @@ plant:
     physics_rate: 2000.0        # [Hz] RK4 substep rate
     sensor_rate: 500.0          # [Hz] imu and joint_states rate (= lockstep step rate)
     ground_truth_rate: 100.0    # [Hz] ground_truth/odom rate (a divisor of sensor_rate is exact)
+    clock_rate: 100.0           # [Hz] lockstep /clock rate; every message still carries its exact stamp
     torque_limit: 50.0          # [N m] per wheel; 0 = no limit
     command_timeout: 0.1        # [s] a command older than this means zero torque
     fall_limit: 1.0             # [rad] |pitch| past this is a fall (the body then lies still)
@@ -25,7 +26,7 @@ plant:
     lockstep_timeout: 1.0       # [s wall] lockstep wait for inputs before a deadline miss
     wait_for_publishers: [""]   # lockstep: topics that must have a publisher before t = 0
     wait_for_subscribers: [""]  # lockstep: topics that must have a subscriber before t = 0
-    max_sim_time: 0.0           # [s] stop the node after this sim time (0 = run forever)
+    max_sim_time: 0.0           # [s] lockstep: stop stepping at this sim time (0 = run forever)
     diagnostics_period: 1.0     # [s] /diagnostics period (sim time in lockstep)
     base_frame: base_link
     odom_frame: odom

@@ -94,7 +94,8 @@ def test_lockstep_messages_frames_stamps_and_rest_readings(graph):
     assert spin_until(ex, lambda: len(ctrl.imu) >= 60 and len(ctrl.gt) >= 5)
     stamps = [ns(m.header.stamp) for m in ctrl.imu]
     assert np.all(np.diff(stamps) == 2_000_000)  # 500 Hz, no gaps, no repeats after start-up
-    assert set(stamps[:50]) <= set(ctrl.clock)  # /clock carries each sample's time
+    every = [t for t in stamps[:50] if t % 10_000_000 == 0]  # clock_rate 100 Hz
+    assert every and set(every) <= set(ctrl.clock)  # /clock carries the sample times at its rate
     imu = ctrl.imu[-1]
     assert imu.header.frame_id == "base_link"
     assert imu.linear_acceleration.z == pytest.approx(9.81, abs=1e-9)  # specific force at rest

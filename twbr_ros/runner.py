@@ -88,6 +88,15 @@ def node_parameters(scn: Scenario, controller: str | None, realtime: bool, seed:
     return out
 
 
+def odometry_drift(traj: Trajectory, odom: list[tuple[float, float, float]]) -> float:
+    """Position error [m] of the last odom estimate against ground truth at the same stamp."""
+    import numpy as np
+
+    t, x, y = odom[-1]
+    i = int(np.argmin(np.abs(traj.t - t)))
+    return float(np.hypot(traj.x[i] - x, traj.y[i] - y)) if abs(traj.t[i] - t) < 0.02 else float("nan")
+
+
 def target_function(planner: dict[str, Any]) -> Callable[[float], tuple[float, float]]:
     """The planner's target as a function of sim time, from its parameters (and its defaults)."""
     defaults = yaml.safe_load(config_path("planner.yaml").read_text())["planner"]["ros__parameters"]
@@ -120,6 +129,7 @@ def run_scenario(
     work = Path(out_dir) if out_dir else Path(tempfile.mkdtemp(prefix=f"twbr-{scn.name}-"))
     work.mkdir(parents=True, exist_ok=True)
     samples: list[tuple[float, ...]] = []
+    odom: list[tuple[float, float, float]] = []
     cmds: list[tuple[float, float, float]] = []
     walls: list[float] = []
     with allocate_domain_id() as lease:
@@ -134,6 +144,11 @@ def run_scenario(
             samples.append(odom_sample(t, (p.x, p.y, p.z), (o.x, o.y, o.z, o.w), (tw.linear.x, tw.linear.y, tw.linear.z), (tw.angular.x, tw.angular.y, tw.angular.z)))
 
         observer.create_subscription(Odometry, "ground_truth/odom", on_gt, SENSOR_QOS)
+        if "odometry" in params:
+            observer.create_subscription(
+                Odometry, "odom",
+                lambda m: odom.append((m.header.stamp.sec + m.header.stamp.nanosec * 1e-9, m.pose.pose.position.x, m.pose.pose.position.y)), 10,
+            )
         if "planner" in params:
             if params["planner"].get("stamped"):
                 observer.create_subscription(
@@ -159,7 +174,7 @@ def run_scenario(
                 ex.spin_once(timeout_sec=0.05)
                 if plant.proc.poll() is not None:
                     break
-                if realtime and samples and samples[-1][0] - samples[0][0] >= scn.duration:
+                if samples and samples[-1][0] - samples[0][0] >= scn.duration - 1e-6:
                     break
                 dead = [m.name for m in group.procs if m.proc.poll() is not None and m.name != "plant"]
                 if dead and not samples:
@@ -176,6 +191,11 @@ def run_scenario(
         failures.append("no ground truth received (see the node logs in " + str(work / "logs") + ")")
         return RunResult(scn.name, params.get("controller", {}).get("controller"), {}, False, failures, 0.0, lease.domain_id, work, codes)
     traj = Trajectory.from_samples(samples)
+    import numpy as np
+
+    np.savetxt(work / "ground_truth.csv", np.asarray(samples), delimiter=",", header="t,x,y,yaw,pitch,v,yaw_rate", comments="")
+    if cmds:
+        np.savetxt(work / "cmd_vel.csv", np.asarray(cmds), delimiter=",", header="t,v,yaw_rate", comments="")
     fall_limit = float(params.get("plant", {}).get("fall_limit", 1.0))
     wall = walls[-1] - walls[0] if len(walls) > 1 else 0.0
     expect = scn.expect
@@ -189,6 +209,8 @@ def run_scenario(
     else:
         summary = summarize_fall(traj, fall_limit)
         summary["sim_time"] = float(traj.t[-1] - traj.t[0])
+    if odom:
+        summary["odometry_drift"] = odometry_drift(traj, odom)
     if "max_pitch" in expect and summary.get("max_abs_pitch", 0.0) >= float(expect["max_pitch"]):
         failures.append(f"|pitch| reached {summary['max_abs_pitch']:.3f} rad (limit {expect['max_pitch']})")
     if bool(expect.get("fall", False)) != summary["fell"]:

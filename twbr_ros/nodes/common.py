@@ -124,15 +124,37 @@ def schema_help(prog: str, summary: str, schema: Sequence[Param], node_key: str,
     return "\n".join(lines)
 
 
+EXECUTORS = ("events", "single")
+
+
+def make_executor(kind: str, context: Any = None) -> Any:
+    """``events``: rclpy's EventsExecutor (callbacks dispatched from middleware events, no wait-set
+    rebuild per wake-up); ``single``: the SingleThreadedExecutor."""
+    if kind == "events":
+        from rclpy.experimental import EventsExecutor
+
+        return EventsExecutor(context=context)
+    if kind == "single":
+        from rclpy.executors import SingleThreadedExecutor
+
+        return SingleThreadedExecutor(context=context)
+    raise StartupError(f"TWBR_EXECUTOR={kind!r} is not one of {', '.join(EXECUTORS)}")
+
+
 def run_node(
     factory: Callable[[], Any],
     args: Sequence[str] | None,
     help_text: Callable[[], str],
     prog: str,
-    executor: str = "single",
 ) -> int:
     """Entry-point body shared by every node: network defaults, ``rclpy.init(args=...)``, spin,
-    clean shutdown on SIGINT/SIGTERM, and one-line errors at startup."""
+    clean shutdown on SIGINT/SIGTERM, and one-line errors at startup.
+
+    The executor is chosen by the environment variable ``TWBR_EXECUTOR``: ``single`` (default) or
+    ``events`` (experimental: in our lockstep graph rclpy's EventsExecutor was seen to spin at
+    100 % CPU and ignore SIGTERM, so it is opt-in)."""
+    import os
+
     argv = list(sys.argv if args is None else args)
     user = argv[1 : argv.index("--ros-args")] if "--ros-args" in argv else argv[1:]
     if "-h" in user or "--help" in user:
@@ -140,17 +162,17 @@ def run_node(
         return 0
     apply_network_defaults()
     import rclpy
-    from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+    from rclpy.executors import ExternalShutdownException
 
     rclpy.init(args=argv)
     node = None
     try:
         try:
+            ex = make_executor(os.environ.get("TWBR_EXECUTOR", "single"))
             node = factory()
         except StartupError as err:
             print(f"{prog}: {err}", file=sys.stderr)
             return 2
-        ex = SingleThreadedExecutor()
         ex.add_node(node)
         ex.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
@@ -160,3 +182,20 @@ def run_node(
             node.destroy_node()
         rclpy.try_shutdown()
     return getattr(node, "exit_code", 0) or 0
+
+
+def hot_publisher(node: Any, msg_type: Any, topic: str, qos: Any) -> Any:
+    """A publisher for a per-sample topic, without rclpy's default QoS-event handlers: each one is
+    a waitable the executor re-adds to its wait set on every wake-up, which at 500 Hz lockstep
+    costs more than the message itself."""
+    from rclpy.event_handler import PublisherEventCallbacks
+
+    return node.create_publisher(msg_type, topic, qos, event_callbacks=PublisherEventCallbacks(use_default_callbacks=False))
+
+
+def hot_subscription(node: Any, msg_type: Any, topic: str, callback: Callable[[Any], None], qos: Any) -> Any:
+    """A subscription for a per-sample topic, without default QoS-event handlers (see
+    :func:`hot_publisher`)."""
+    from rclpy.event_handler import SubscriptionEventCallbacks
+
+    return node.create_subscription(msg_type, topic, callback, qos, event_callbacks=SubscriptionEventCallbacks(use_default_callbacks=False))

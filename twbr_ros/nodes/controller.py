@@ -25,7 +25,7 @@ from std_msgs.msg import Float64MultiArray
 from twbr_ros.controllers import REGISTRY, ControllerError, Reference, make_controller
 from twbr_ros.estimation import measure
 from twbr_ros.model.params import ParameterError, RobotParams, default_robot_yaml
-from twbr_ros.nodes.common import Param, StartupError, declare_schema, run_node, schema_help
+from twbr_ros.nodes.common import Param, StartupError, declare_schema, hot_publisher, hot_subscription, run_node, schema_help
 from twbr_ros.nodes.plant import SENSOR_QOS, _stamp_ns
 from twbr_ros.resources import config_path
 
@@ -81,17 +81,18 @@ class ControllerNode(Node):
         self.pending: int | None = None  # lockstep: a sample waiting for its cmd_vel
         self.cmd_stale = False
         self.last_stamp: int | None = None
+        self.last_torque: tuple[float, float] | None = None
         self.rate_warned = False
         self.cmd_period_ns = int(round(p["lockstep_cmd_period"] * 1e9))
         self._graph_wall = -math.inf
         self._planner_seen = False
         if p["output"] == "joint_state":
-            self.pub = self.create_publisher(JointState, "joint_command", SENSOR_QOS)
+            self.pub = hot_publisher(self, JointState, "joint_command", SENSOR_QOS)
         else:
-            self.pub = self.create_publisher(Float64MultiArray, "joint_command", SENSOR_QOS)
+            self.pub = hot_publisher(self, Float64MultiArray, "joint_command", SENSOR_QOS)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
-        self.create_subscription(Imu, "imu", self._on_imu, SENSOR_QOS)
-        self.create_subscription(JointState, "joint_states", self._on_js, SENSOR_QOS)
+        hot_subscription(self, Imu, "imu", self._on_imu, SENSOR_QOS)
+        hot_subscription(self, JointState, "joint_states", self._on_js, SENSOR_QOS)
         if p["cmd_vel_stamped"]:
             self.create_subscription(TwistStamped, "cmd_vel", self._on_cmd_stamped, 10)
         else:
@@ -150,7 +151,7 @@ class ControllerNode(Node):
     # ---------------------------------------------------------------- control
     def _planner_present(self) -> bool:
         wall = time.monotonic()
-        if wall - self._graph_wall > 0.5:
+        if not self._planner_seen or wall - self._graph_wall > 0.5:  # re-ask at once until one is seen
             self._graph_wall = wall
             self._planner_seen = self.count_publishers("cmd_vel") > 0
         return self._planner_seen
@@ -177,6 +178,9 @@ class ControllerNode(Node):
     def _answer(self, stamp: int) -> None:
         if self.imu_msg is None or self.js_vel is None:
             return
+        if stamp == self.last_stamp and self.last_torque is not None:
+            self._publish(*self.last_torque)  # a re-sent sample (lockstep start-up): same answer, law untouched
+            return
         if self.last_stamp is not None and stamp > self.last_stamp:
             dt = (stamp - self.last_stamp) * 1e-9
             rate = 1.0 / dt
@@ -191,13 +195,17 @@ class ControllerNode(Node):
         o, w = m.orientation, m.angular_velocity
         meas = measure(stamp * 1e-9, (o.x, o.y, o.z, o.w), (w.x, w.y, w.z), self.js_vel, self.robot.r)
         tl, tr = self.law.compute(meas, self._reference(stamp))
+        self.last_torque = (tl, tr)
+        self._publish(tl, tr)
+        self.counts["answered"] += 1
+
+    def _publish(self, tl: float, tr: float) -> None:
         if self.p["output"] == "joint_state":
             cmd = JointState(name=list(self.joints), effort=[tl, tr])
-            cmd.header.stamp = m.header.stamp
+            cmd.header.stamp = self.imu_msg.header.stamp  # type: ignore[union-attr]
             self.pub.publish(cmd)
         else:
             self.pub.publish(Float64MultiArray(data=[tl, tr]))
-        self.counts["answered"] += 1
 
     def _publish_diagnostics(self) -> None:
         st = DiagnosticStatus(name=f"{self.get_name()}: controller", hardware_id="twbr")

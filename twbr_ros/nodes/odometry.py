@@ -12,7 +12,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import Imu, JointState
 
 from twbr_ros.model.params import ParameterError, RobotParams, default_robot_yaml
-from twbr_ros.nodes.common import Param, StartupError, declare_schema, run_node, schema_help
+from twbr_ros.nodes.common import Param, StartupError, declare_schema, hot_subscription, run_node, schema_help
 from twbr_ros.nodes.plant import SENSOR_QOS, _stamp_ns
 from twbr_ros.odometry_core import YAW_SOURCES, DeadReckoning
 from twbr_ros.plant_core import quaternion_yaw_pitch
@@ -41,12 +41,15 @@ class OdometryNode(Node):
         self.joints = (p["left_joint"], p["right_joint"])
         self.period_ns = int(round(1e9 / p["publish_rate"]))
         self.last_pub: int | None = None
-        self.imu: Imu | None = None
-        self.js: tuple[int, tuple[float, float]] | None = None
+        # Samples pair by stamp; a node that falls behind may see imu(k+1) before joint_states(k),
+        # so both streams are buffered and each stamp is integrated once both halves arrived.
+        self.imu_buf: dict[int, Imu] = {}
+        self.js_buf: dict[int, tuple[float, float]] = {}
         self.rejected = 0
+        self.unpaired = 0
         self.pub = self.create_publisher(Odometry, "odom", 10)
-        self.create_subscription(Imu, "imu", self._on_imu, SENSOR_QOS)
-        self.create_subscription(JointState, "joint_states", self._on_js, SENSOR_QOS)
+        hot_subscription(self, Imu, "imu", self._on_imu, SENSOR_QOS)
+        hot_subscription(self, JointState, "joint_states", self._on_js, SENSOR_QOS)
         self.msg = Odometry()
         self.msg.header.frame_id = p["odom_frame"]
         self.msg.child_frame_id = p["base_frame"]
@@ -57,8 +60,9 @@ class OdometryNode(Node):
             self.rejected += 1
             self.get_logger().warning("rejected non-finite imu", throttle_duration_sec=1.0)
             return
-        self.imu = msg
-        self._try(_stamp_ns(msg.header.stamp))
+        stamp = _stamp_ns(msg.header.stamp)
+        self.imu_buf[stamp] = msg
+        self._try(stamp)
 
     def _on_js(self, msg: JointState) -> None:
         names = list(msg.name)
@@ -70,22 +74,32 @@ class OdometryNode(Node):
         if not all(math.isfinite(v) for v in vel):
             self.rejected += 1
             return
-        self.js = (_stamp_ns(msg.header.stamp), vel)  # type: ignore[assignment]
-        self._try(self.js[0])
+        stamp = _stamp_ns(msg.header.stamp)
+        self.js_buf[stamp] = vel  # type: ignore[assignment]
+        self._try(stamp)
 
     def _try(self, stamp: int) -> None:
-        if self.imu is None or self.js is None:
+        if stamp not in self.imu_buf or stamp not in self.js_buf:
+            if len(self.imu_buf) + len(self.js_buf) > 200:  # a stream stopped: forget the oldest
+                for buf in (self.imu_buf, self.js_buf):
+                    for old in sorted(buf)[: max(0, len(buf) - 50)]:
+                        del buf[old]
+                        self.unpaired += 1
             return
-        if _stamp_ns(self.imu.header.stamp) != self.js[0] or stamp != self.js[0]:
-            return
-        o, w = self.imu.orientation, self.imu.angular_velocity
-        pose = self.dr.update(stamp * 1e-9, self.js[1], (o.x, o.y, o.z, o.w), (w.x, w.y, w.z))
+        imu = self.imu_buf.pop(stamp)
+        vel = self.js_buf.pop(stamp)
+        for buf in (self.imu_buf, self.js_buf):  # halves older than a completed sample never pair
+            for old in [k for k in buf if k < stamp]:
+                del buf[old]
+                self.unpaired += 1
+        o, w = imu.orientation, imu.angular_velocity
+        pose = self.dr.update(stamp * 1e-9, vel, (o.x, o.y, o.z, o.w), (w.x, w.y, w.z))
         repeat = stamp == self.last_pub  # lockstep start-up re-sends sample 0: answer it again
         if self.last_pub is not None and not repeat and stamp // self.period_ns <= self.last_pub // self.period_ns:
             return
         self.last_pub = stamp
         m = self.msg
-        m.header.stamp = self.imu.header.stamp
+        m.header.stamp = imu.header.stamp
         m.pose.pose.position.x, m.pose.pose.position.y = pose.x, pose.y
         q = quaternion_yaw_pitch(pose.yaw, 0.0)
         m.pose.pose.orientation.x, m.pose.pose.orientation.y, m.pose.pose.orientation.z, m.pose.pose.orientation.w = q

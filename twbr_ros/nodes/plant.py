@@ -30,7 +30,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState
 
 from twbr_ros.model.params import ParameterError, RobotParams, default_robot_yaml
-from twbr_ros.nodes.common import Param, StartupError, declare_schema, run_node, schema_help
+from twbr_ros.nodes.common import Param, StartupError, declare_schema, hot_publisher, hot_subscription, run_node, schema_help
 from twbr_ros.plant_core import PlantConfig, PlantSim, RejectedInput, parse_joint_command
 
 SCHEMA = (
@@ -46,6 +46,7 @@ SCHEMA = (
     Param("physics_rate", "RK4 substep rate [Hz]", (100.0, 100000.0), read_only=True),
     Param("sensor_rate", "imu/joint_states rate and lockstep step rate [Hz]", (1.0, 10000.0), read_only=True),
     Param("ground_truth_rate", "ground_truth/odom rate [Hz]", (0.1, 10000.0), read_only=True),
+    Param("clock_rate", "lockstep /clock rate [Hz] (sim time other nodes see; messages carry exact stamps)", (0.1, 10000.0), read_only=True),
     Param("torque_limit", "per-wheel torque limit [N m]; 0 = none", (0.0, 1000.0)),
     Param("command_timeout", "a command older than this [s] means zero torque", (0.001, 60.0)),
     Param("fall_limit", "|pitch| [rad] past which the robot has fallen", (0.05, 1.57)),
@@ -57,7 +58,7 @@ SCHEMA = (
     Param("lockstep_timeout", "lockstep: wall seconds to wait for inputs before a deadline miss", (0.001, 600.0)),
     Param("wait_for_publishers", "lockstep: topics that must have a publisher before t = 0", read_only=True),
     Param("wait_for_subscribers", "lockstep: topics that must have a subscriber before t = 0", read_only=True),
-    Param("max_sim_time", "stop the node after this sim time [s]; 0 = never", (0.0, 1e7), read_only=True),
+    Param("max_sim_time", "lockstep: stop stepping at this sim time [s] (the node stays up); 0 = never", (0.0, 1e7), read_only=True),
     Param("diagnostics_period", "/diagnostics period [s] (sim time in lockstep)", (0.01, 3600.0)),
     Param("base_frame", "frame of imu and child frame of ground_truth/odom", read_only=True),
     Param("odom_frame", "frame of ground_truth/odom", read_only=True),
@@ -115,6 +116,7 @@ class PlantNode(Node):
         self.lockstep = p["mode"] == "lockstep"
         self.period_ns = int(round(1e9 / p["sensor_rate"]))
         self.gt_every = max(1, int(round(p["sensor_rate"] / p["ground_truth_rate"])))
+        self.clock_every = max(1, int(round(p["sensor_rate"] / p["clock_rate"])))
         self.diag_every = max(1, int(round(p["diagnostics_period"] * p["sensor_rate"])))
         self.k = 0  # index of the sample last published
         self.command: tuple[float, float] | None = None
@@ -124,14 +126,15 @@ class PlantNode(Node):
         self.last_rejection = ""
         self.timed_out = False
         self.exit_code = 0
+        self.done = False
 
-        self.pub_imu = self.create_publisher(Imu, "imu", SENSOR_QOS)
-        self.pub_js = self.create_publisher(JointState, "joint_states", SENSOR_QOS)
-        self.pub_gt = self.create_publisher(Odometry, "ground_truth/odom", SENSOR_QOS)
+        self.pub_imu = hot_publisher(self, Imu, "imu", SENSOR_QOS)
+        self.pub_js = hot_publisher(self, JointState, "joint_states", SENSOR_QOS)
+        self.pub_gt = hot_publisher(self, Odometry, "ground_truth/odom", SENSOR_QOS)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
-        self.pub_clock = self.create_publisher(Clock, "/clock", 10) if self.lockstep else None
-        self.create_subscription(JointState, "joint_command", self._on_command, SENSOR_QOS)
-        self.create_subscription(WrenchStamped, "disturbance", self._on_disturbance, SENSOR_QOS)
+        self.pub_clock = hot_publisher(self, Clock, "/clock", 10) if self.lockstep else None
+        hot_subscription(self, JointState, "joint_command", self._on_command, SENSOR_QOS)
+        hot_subscription(self, WrenchStamped, "disturbance", self._on_disturbance, SENSOR_QOS)
         self.add_on_set_parameters_callback(self._on_set_params)
 
         self._msgs = (Imu(), JointState(), Odometry())
@@ -260,6 +263,8 @@ class PlantNode(Node):
 
     def _lockstep_tick(self) -> None:
         wall = time.monotonic()
+        if self.done:
+            return
         if not self.started:
             if not self._ready_to_start():
                 return
@@ -291,7 +296,7 @@ class PlantNode(Node):
         self._publish_sample(self.k * self.period_ns)
 
     def _try_advance(self) -> None:
-        if not self.started or not self.waiting:
+        if self.done or not self.started or not self.waiting:
             return
         if "joint_command" in self.waiting and self.got_command is None:
             return
@@ -306,17 +311,19 @@ class PlantNode(Node):
         self.k += 1
         max_t = self.p["max_sim_time"]
         if max_t > 0 and self.k * self.period_ns >= max_t * 1e9 - 1:
+            # Publish the final sample and stop stepping; stay alive so it is delivered (the
+            # runner stops us). exit_on_done ends the process instead.
             self.waiting = set()
-            self._publish_sample(self.k * self.period_ns)
+            self.done = True
+            self._publish_sample(self.k * self.period_ns, force_gt=True)
             self._publish_diagnostics()
             self.get_logger().info(f"max_sim_time {max_t:g} s reached")
-            self.context.try_shutdown()
             return
         self._begin_step()
 
     # ------------------------------------------------------------------ outputs
-    def _publish_sample(self, t_ns: int) -> None:
-        if self.pub_clock is not None:
+    def _publish_sample(self, t_ns: int, force_gt: bool = False) -> None:
+        if self.pub_clock is not None and self.k % self.clock_every == 0:
             c = Clock()
             _set_stamp(c.clock, t_ns)
             self.pub_clock.publish(c)
@@ -338,7 +345,7 @@ class PlantNode(Node):
         _set_stamp(js.header.stamp, t_ns)
         js.position, js.velocity, js.effort = list(j.position), list(j.velocity), list(j.effort)
         self.pub_js.publish(js)
-        if self.k % self.gt_every == 0:
+        if self.k % self.gt_every == 0 or force_gt:
             pos, quat, lin, ang = self.sim.ground_truth()
             _set_stamp(gt.header.stamp, t_ns)
             pp = gt.pose.pose
