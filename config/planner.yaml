@@ -18,5 +18,6 @@ planner:
     vortex: true                # tangential field around obstacles (local-minimum remedy)
     goal_tolerance: 0.25        # [m] within this: goal reached, stop
     release_distance: 1.0       # [m] drive again once this far from a reached goal
+    brake_decel: 0.5            # [m/s^2] speed cap sqrt(2 a d) near the goal (0 = off; thesis: off)
     align_speed: false          # scale the speed by max(cos(yaw error), 0)
     stamped: false              # publish geometry_msgs/TwistStamped (stamp = the odom it answers)

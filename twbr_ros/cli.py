@@ -34,6 +34,10 @@ def _print_result(res, as_json: bool) -> None:
         print(f"  reached: {'yes' if s['reached'] else 'no'}   time to reach: {_fmt(s['time_to_reach'], ' s', '.2f')}   final distance: {s['final_distance']:.3f} m")
         print(f"  max |pitch|: {s['max_abs_pitch']:.4f} rad   fell: {'yes at ' + _fmt(s['fall_time'], ' s', '.2f') if s['fell'] else 'no'}")
         print(f"  RMS forward-speed error: {_fmt(s.get('rms_speed_error'), ' m/s')}   RMS yaw-rate error: {_fmt(s.get('rms_yaw_rate_error'), ' rad/s')}")
+        if s.get("odometry_drift") is not None:
+            print(f"  odometry drift at the end: {s['odometry_drift']:.4f} m")
+        if s.get("figure"):
+            print(f"  figure: {s['figure']}")
     elif "fell" in s:
         if s["fell"]:
             print(f"  fell {s['fall_direction']} at t = {s['fall_time']:.3f} s (pitch {s['pitch_at_end']:+.3f} rad); the axle rolled {s['rolled']:+.3f} m")
@@ -52,7 +56,8 @@ def _cmd_run(ns: argparse.Namespace) -> int:
 
 
 def _cmd_demo(ns: argparse.Namespace) -> int:
-    ns.scenario, ns.controller, ns.seed, ns.realtime, ns.out, ns.json = "fall", None, 0, False, None, False
+    ns.scenario, ns.controller, ns.seed, ns.realtime, ns.json = "navigate", "pid", 0, False, False
+    ns.out = ns.out or str(Path("bags") / "demo-navigate-pid")
     return _cmd_run(ns)
 
 
@@ -69,7 +74,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", help="directory for the run's parameter files and node logs")
     p.add_argument("--json", action="store_true", help="print the summary as one JSON line")
     p.set_defaults(func=_cmd_run)
-    p = sub.add_parser("demo", help="the README's demo scenario")
+    p = sub.add_parser("demo", help="the README's demo: navigate to (-10, 10) with PID, summary and figure")
+    p.add_argument("--out", help="output directory (default bags/demo-navigate-pid)")
     p.set_defaults(func=_cmd_demo)
     return ap
 

@@ -73,6 +73,9 @@ class Commands:
     def from_samples(cls, samples: Sequence[Sequence[float]]) -> "Commands":
         a = np.asarray(samples, dtype=float).reshape(-1, 3)
         a = a[np.argsort(a[:, 0], kind="stable")]
+        if len(a):  # a re-sent sample is answered twice: keep one setpoint per stamp (the last)
+            last = np.append(np.diff(a[:, 0]) != 0, True)
+            a = a[last]
         return cls(a[:, 0], a[:, 1], a[:, 2])
 
 

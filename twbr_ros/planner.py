@@ -7,6 +7,11 @@ tracks). The forward-speed setpoint is the field's magnitude (eq. 60), the desir
 direction (eq. 61) wound continuously past +-pi (eqs. 62-63), and the yaw-rate setpoint comes
 from the yaw error through the same piecewise shape with its own ``rho``, ``k1``, ``k2``.
 
+The thesis' soft landing (paraboloidal within rho = 0.5 m) asks for 2.25 m/s^2 to stop from
+1.5 m/s, more than a balancing robot with |pitch| < 0.15 rad can brake (about g tan 0.12); the
+speed is therefore also capped at sqrt(2 a d) (``brake_decel`` a, 0 turns it off), so the robot
+arrives slowly enough to stop within the goal tolerance.
+
 Obstacles add Khatib's repulsive field inside their influence distance plus a tangential
 (vortex) component of the same magnitude: where attraction and repulsion cancel (the classic
 local-minimum trap of thesis §1.5.2, an obstacle straight between robot and goal) the tangential
@@ -46,6 +51,7 @@ class APFConfig:
     goal_tolerance: float = 0.25  # [m] "goal reached": stop
     release_distance: float = 1.0  # [m] drive again once this far from a reached goal
     align_speed: bool = False  # scale forward speed by max(cos(yaw error), 0)
+    brake_decel: float = 0.5  # [m/s^2] cap speed at sqrt(2 a d) so the robot can stop at the goal; 0 = off
 
     @property
     def k1_x(self) -> float:
@@ -128,6 +134,8 @@ class APFPlanner:
         rx, ry = repulsive(x, y, self.cfg)
         fx, fy = fx + rx, fy + ry
         speed = min(math.hypot(fx, fy), self.cfg.k2_x)
+        if self.cfg.brake_decel > 0:
+            speed = min(speed, math.sqrt(2.0 * self.cfg.brake_decel * dist))
         if speed > 1e-9:
             self._yaw_d = self._wind(self._yaw_d, math.atan2(fy, fx))
         elif self._yaw_d is None:

@@ -22,6 +22,8 @@ from twbr_ros.resources import config_path
 from twbr_ros.scenario import NODE_EXECUTABLES, Scenario
 
 ODOM_RATE = 50.0  # [Hz] odometry -> planner -> cmd_vel rate in scenario runs
+READY_TOPIC = "twbr_run/ready"  # the runner's observer advertises it once it hears every publisher
+OBS_QOS_DEPTH = 1000
 
 
 @dataclass
@@ -65,7 +67,7 @@ def node_parameters(scn: Scenario, controller: str | None, realtime: bool, seed:
             p.setdefault("mode", "realtime" if realtime else "lockstep")
             p.setdefault("max_sim_time", 0.0 if realtime else float(scn.duration))
             p.setdefault("seed", seed)
-            pubs = ["joint_command"] if "controller" in nodes else []
+            pubs = [READY_TOPIC] + (["joint_command"] if "controller" in nodes else [])
             subs = ["ground_truth/odom"]
             if has_planner:
                 pubs += ["cmd_vel", "odom"]
@@ -115,6 +117,7 @@ def run_scenario(
     realtime: bool = False,
     out_dir: Path | None = None,
     wall_timeout: float | None = None,
+    plot: bool = True,
 ) -> RunResult:
     """Run ``scn``; a robot that fails is a result, not an exception."""
     import rclpy
@@ -143,21 +146,26 @@ def run_scenario(
             walls.append(time.monotonic())
             samples.append(odom_sample(t, (p.x, p.y, p.z), (o.x, o.y, o.z, o.w), (tw.linear.x, tw.linear.y, tw.linear.z), (tw.angular.x, tw.angular.y, tw.angular.z)))
 
-        observer.create_subscription(Odometry, "ground_truth/odom", on_gt, SENSOR_QOS)
+        from rclpy.qos import QoSProfile
+        from std_msgs.msg import Empty
+
+        deep = QoSProfile(depth=OBS_QOS_DEPTH)
+        observer.create_subscription(Odometry, "ground_truth/odom", on_gt, deep)
+        watched = ["ground_truth/odom"] + (["odom", "cmd_vel"] if "planner" in params and "odometry" in params else [])
         if "odometry" in params:
             observer.create_subscription(
                 Odometry, "odom",
-                lambda m: odom.append((m.header.stamp.sec + m.header.stamp.nanosec * 1e-9, m.pose.pose.position.x, m.pose.pose.position.y)), 10,
+                lambda m: odom.append((m.header.stamp.sec + m.header.stamp.nanosec * 1e-9, m.pose.pose.position.x, m.pose.pose.position.y)), deep,
             )
         if "planner" in params:
             if params["planner"].get("stamped"):
                 observer.create_subscription(
                     TwistStamped, "cmd_vel",
-                    lambda m: cmds.append((m.header.stamp.sec + m.header.stamp.nanosec * 1e-9, m.twist.linear.x, m.twist.angular.z)), 10,
+                    lambda m: cmds.append((m.header.stamp.sec + m.header.stamp.nanosec * 1e-9, m.twist.linear.x, m.twist.angular.z)), deep,
                 )
             else:
                 observer.create_subscription(
-                    Twist, "cmd_vel", lambda m: cmds.append((samples[-1][0] if samples else 0.0, m.linear.x, m.angular.z)), 10
+                    Twist, "cmd_vel", lambda m: cmds.append((samples[-1][0] if samples else 0.0, m.linear.x, m.angular.z)), deep
                 )
         ex = SingleThreadedExecutor(context=ctx)
         ex.add_node(observer)
@@ -170,8 +178,17 @@ def run_scenario(
                 pfile.write_text(yaml.safe_dump({node: {"ros__parameters": p}}))
                 group.start(node, [executable(node), "--ros-args", "-r", f"__node:={node}", "--params-file", str(pfile)])
             plant = next(m for m in group.procs if m.name == "plant")
+            ready_pub = None
+            heard_all: float | None = None
             while time.monotonic() - t0 < limit:
                 ex.spin_once(timeout_sec=0.05)
+                if ready_pub is None:
+                    # Lockstep starts only after this observer has matched every publisher it
+                    # records: nothing from t = 0 on is lost to discovery.
+                    if heard_all is None and all(observer.count_publishers(t) > 0 for t in watched):
+                        heard_all = time.monotonic()
+                    if heard_all is not None and time.monotonic() - heard_all > 0.5:
+                        ready_pub = observer.create_publisher(Empty, READY_TOPIC, 1)
                 if plant.proc.poll() is not None:
                     break
                 if samples and samples[-1][0] - samples[0][0] >= scn.duration - 1e-6:
@@ -209,6 +226,13 @@ def run_scenario(
     else:
         summary = summarize_fall(traj, fall_limit)
         summary["sim_time"] = float(traj.t[-1] - traj.t[0])
+    if "planner" in params and plot:
+        from twbr_ros.plots import plot_run
+
+        summary["figure"] = str(plot_run(
+            traj, work / "run.png", Commands.from_samples(cmds) if cmds else None,
+            target_function(params["planner"]), f"{scn.name} with {params.get('controller', {}).get('controller', '-')}",
+        ))
     if odom:
         summary["odometry_drift"] = odometry_drift(traj, odom)
     if "max_pitch" in expect and summary.get("max_abs_pitch", 0.0) >= float(expect["max_pitch"]):

@@ -13,6 +13,7 @@ nodes:
     circle_radius: 5.0
     circle_speed: 0.1
     circle_phase: 0.0
+    release_distance: 0.25   # a moving target: chase it, never hold
   controller: {}
 expect:
   reach: 0.5

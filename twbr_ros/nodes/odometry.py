@@ -47,7 +47,7 @@ class OdometryNode(Node):
         self.js_buf: dict[int, tuple[float, float]] = {}
         self.rejected = 0
         self.unpaired = 0
-        self.pub = self.create_publisher(Odometry, "odom", 10)
+        self.pub = self.create_publisher(Odometry, "odom", 100)
         hot_subscription(self, Imu, "imu", self._on_imu, SENSOR_QOS)
         hot_subscription(self, JointState, "joint_states", self._on_js, SENSOR_QOS)
         self.msg = Odometry()

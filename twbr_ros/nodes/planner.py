@@ -36,6 +36,7 @@ SCHEMA = (
     Param("goal_tolerance", "goal reached within this distance [m]", (1e-3, 100.0)),
     Param("release_distance", "drive again once this far from a reached goal [m]", (1e-3, 1e3)),
     Param("align_speed", "scale speed by max(cos(yaw error), 0)"),
+    Param("brake_decel", "speed cap sqrt(2 a d) near the goal [m/s^2]; 0 = off", (0.0, 100.0)),
     Param("stamped", "publish TwistStamped stamped with the odom it answers", read_only=True),
 )
 
@@ -57,13 +58,14 @@ class PlannerNode(Node):
             obstacles=[Obstacle(*obs[i : i + 3]) for i in range(0, len(obs), 3)],
             influence=p["influence"], k_rep=p["k_rep"], vortex=p["vortex"],
             goal_tolerance=p["goal_tolerance"], release_distance=p["release_distance"], align_speed=p["align_speed"],
+            brake_decel=p["brake_decel"],
         )
         self.apf = APFPlanner(self.cfg)
         self.goal = (p["goal_x"], p["goal_y"])
         self.reached_at: float | None = None
         self.distance = math.inf
         msg_type = TwistStamped if p["stamped"] else Twist
-        self.pub = self.create_publisher(msg_type, "cmd_vel", 10)
+        self.pub = self.create_publisher(msg_type, "cmd_vel", 100)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.create_subscription(Odometry, "odom", self._on_odom, 10)
         self.create_subscription(PoseStamped, "goal_pose", self._on_goal, 10)

@@ -130,7 +130,7 @@ class PlantNode(Node):
 
         self.pub_imu = hot_publisher(self, Imu, "imu", SENSOR_QOS)
         self.pub_js = hot_publisher(self, JointState, "joint_states", SENSOR_QOS)
-        self.pub_gt = hot_publisher(self, Odometry, "ground_truth/odom", SENSOR_QOS)
+        self.pub_gt = hot_publisher(self, Odometry, "ground_truth/odom", QoSProfile(depth=100))
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.pub_clock = hot_publisher(self, Clock, "/clock", 10) if self.lockstep else None
         hot_subscription(self, JointState, "joint_command", self._on_command, SENSOR_QOS)
