@@ -21,6 +21,7 @@ NODES = {
     "twbr-controller": "twbr_ros.nodes.controller:main",
     "twbr-planner": "twbr_ros.nodes.planner:main",
     "twbr-odometry": "twbr_ros.nodes.odometry:main",
+    "twbr-graph": "twbr_ros.nodes.graph:main",
 }
 
 setup(

@@ -43,7 +43,10 @@ def test_odometry_drift_is_small(navigate_runs):
     assert out["odometry_drift"] < 0.05  # metres after ~20 m of driving, noise-free sensors
 
 
-def test_balance_catches_a_lean():
+def test_balance_catches_a_lean_and_composition_changes_nothing():
     out = run_json("balance", timeout=120)
     assert out["passed"] and not out["fell"]
     assert abs(out["pitch_at_end"]) < 0.01
+    single = run_json("balance", "--single-process", timeout=120)
+    for key in ("pitch_at_end", "rolled", "fell", "samples"):
+        assert single[key] == out[key], key

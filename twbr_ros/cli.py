@@ -50,13 +50,16 @@ def _cmd_run(ns: argparse.Namespace) -> int:
     from twbr_ros.scenario import load_scenario
 
     scn = load_scenario(ns.scenario)
-    res = run_scenario(scn, controller=ns.controller, seed=ns.seed, realtime=ns.realtime, out_dir=Path(ns.out) if ns.out else None)
+    res = run_scenario(
+        scn, controller=ns.controller, seed=ns.seed, realtime=ns.realtime, out_dir=Path(ns.out) if ns.out else None,
+        single_process=ns.single_process,
+    )
     _print_result(res, ns.json)
     return 0 if res.passed else 1
 
 
 def _cmd_demo(ns: argparse.Namespace) -> int:
-    ns.scenario, ns.controller, ns.seed, ns.realtime, ns.json = "navigate", "pid", 0, False, False
+    ns.scenario, ns.controller, ns.seed, ns.realtime, ns.json, ns.single_process = "navigate", "pid", 0, False, False, False
     ns.out = ns.out or str(Path("bags") / "demo-navigate-pid")
     return _cmd_run(ns)
 
@@ -73,6 +76,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--realtime", action="store_true", help="run on the wall clock instead of lockstep")
     p.add_argument("--out", help="directory for the run's parameter files and node logs")
     p.add_argument("--json", action="store_true", help="print the summary as one JSON line")
+    p.add_argument("--single-process", action="store_true", help="compose every node in one process (twbr-graph) instead of one process each")
     p.set_defaults(func=_cmd_run)
     p = sub.add_parser("demo", help="the README's demo: navigate to (-10, 10) with PID, summary and figure")
     p.add_argument("--out", help="output directory (default bags/demo-navigate-pid)")

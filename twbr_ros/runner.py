@@ -118,6 +118,7 @@ def run_scenario(
     out_dir: Path | None = None,
     wall_timeout: float | None = None,
     plot: bool = True,
+    single_process: bool = False,
 ) -> RunResult:
     """Run ``scn``; a robot that fails is a result, not an exception."""
     import rclpy
@@ -173,10 +174,16 @@ def run_scenario(
         limit = wall_timeout if wall_timeout is not None else max(120.0, 3.0 * scn.duration + 60.0)
         t0 = time.monotonic()
         try:
+            specs = []
             for node, p in params.items():
                 pfile = work / f"{node}.params.yaml"
                 pfile.write_text(yaml.safe_dump({node: {"ros__parameters": p}}))
-                group.start(node, [executable(node), "--ros-args", "-r", f"__node:={node}", "--params-file", str(pfile)])
+                specs.append(f"{node}:{pfile}")
+                if not single_process:
+                    group.start(node, [executable(node), "--ros-args", "-r", f"__node:={node}", "--params-file", str(pfile)])
+            if single_process:
+                graph_exe = str(Path(executable("plant")).with_name("twbr-graph"))
+                group.start("plant", [graph_exe, *specs])
             plant = next(m for m in group.procs if m.name == "plant")
             ready_pub = None
             heard_all: float | None = None

@@ -151,7 +151,7 @@ class PlantNode(Node):
             self.published_wall = time.monotonic()
             self._graph_cache: dict[str, int] = {}
             self._graph_wall = -math.inf
-            self.create_timer(0.002, self._lockstep_tick)
+            self.create_timer(0.02, self._lockstep_tick)  # deadlines and free-running; steps are event-driven
             self.get_logger().info(f"lockstep at {p['sensor_rate']:g} Hz, physics {p['physics_rate']:g} Hz")
         else:
             self.last_wall = time.monotonic()
@@ -283,7 +283,7 @@ class PlantNode(Node):
             )
             self._advance()
             return
-        deadline = wall + 0.005
+        deadline = wall + 0.015
         while not self.waiting and time.monotonic() < deadline and rclpy.ok(context=self.context):
             self._advance()
 
