@@ -22,6 +22,7 @@ NODES = {
     "twbr-planner": "twbr_ros.nodes.planner:main",
     "twbr-odometry": "twbr_ros.nodes.odometry:main",
     "twbr-graph": "twbr_ros.nodes.graph:main",
+    "twbr-recorder": "twbr_ros.nodes.recorder:main",
 }
 
 setup(
@@ -36,11 +37,11 @@ setup(
         (f"share/{PACKAGE}/config/scenarios", glob("config/scenarios/*.yaml")),
     ],
     python_requires=">=3.10",
-    install_requires=["numpy", "scipy", "pyyaml", "numba", "sympy", "matplotlib", "tqdm"],
+    install_requires=["numpy", "scipy", "pyyaml", "numba", "sympy", "matplotlib", "tqdm", "rosbags", "mcap", "zstandard"],
     extras_require={
         "jazzy": ros_wheels("jazzy"),
         "kilted": ros_wheels("kilted"),
-        "test": ["pytest", "pytest-timeout", "hypothesis", "colcon-core", "colcon-ros"],
+        "test": ["pytest", "pytest-timeout", "hypothesis", "colcon-core", "colcon-ros", "mcap-ros2-support"],
     },
     zip_safe=True,
     maintainer="twbr_ros developers",

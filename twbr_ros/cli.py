@@ -86,13 +86,14 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     from twbr_ros.netdefaults import apply_network_defaults
+    from twbr_ros.bag import BagError
     from twbr_ros.scenario import ScenarioError
 
     apply_network_defaults()
     ns = build_parser().parse_args(argv)
     try:
         return int(ns.func(ns))
-    except (ScenarioError, FileNotFoundError) as err:
+    except (ScenarioError, BagError, FileNotFoundError) as err:
         print(f"twbr: {err}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

@@ -56,6 +56,7 @@ def summarize_fall(traj: Trajectory, fall_limit: float = 1.0) -> dict[str, Any]:
         "fall_time": float(traj.t[i]) if fallen.any() else None,
         "fall_direction": ("forward" if traj.pitch[i] > 0 else "backward") if fallen.any() else None,
         "pitch_at_end": float(traj.pitch[i]),
+        "max_abs_pitch": float(np.max(np.abs(traj.pitch[: i + 1]))),
         "rolled": float(traj.x[i] - traj.x[0]),
         "samples": int(len(traj.t)),
     }

@@ -15,7 +15,7 @@ from typing import Any, Callable
 
 import yaml
 
-from twbr_ros.metrics import Commands, Trajectory, odom_sample, summarize_fall, summarize_run
+from twbr_ros.metrics import Trajectory, odom_sample, summarize_fall
 from twbr_ros.planner import circle_target
 from twbr_ros.procs import ProcessGroup, allocate_domain_id, node_env
 from twbr_ros.resources import config_path
@@ -90,15 +90,6 @@ def node_parameters(scn: Scenario, controller: str | None, realtime: bool, seed:
     return out
 
 
-def odometry_drift(traj: Trajectory, odom: list[tuple[float, float, float]]) -> float:
-    """Position error [m] of the last odom estimate against ground truth at the same stamp."""
-    import numpy as np
-
-    t, x, y = odom[-1]
-    i = int(np.argmin(np.abs(traj.t - t)))
-    return float(np.hypot(traj.x[i] - x, traj.y[i] - y)) if abs(traj.t[i] - t) < 0.02 else float("nan")
-
-
 def target_function(planner: dict[str, Any]) -> Callable[[float], tuple[float, float]]:
     """The planner's target as a function of sim time, from its parameters (and its defaults)."""
     defaults = yaml.safe_load(config_path("planner.yaml").read_text())["planner"]["ros__parameters"]
@@ -119,22 +110,29 @@ def run_scenario(
     wall_timeout: float | None = None,
     plot: bool = True,
     single_process: bool = False,
+    record: bool = True,
 ) -> RunResult:
-    """Run ``scn``; a robot that fails is a result, not an exception."""
+    """Run ``scn``, record it to ``<out_dir>/bag`` and summarize it from that bag.
+
+    A robot that fails is a result, not an exception. Without ``record`` the summary comes from
+    the observer's own ground-truth samples (fall summary only)."""
     import rclpy
-    from geometry_msgs.msg import Twist, TwistStamped
     from nav_msgs.msg import Odometry
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.node import Node
+    from rclpy.qos import QoSProfile
+    from std_msgs.msg import Empty
 
-    from twbr_ros.nodes.plant import SENSOR_QOS
+    from twbr_ros.analysis import analyze, plot_bag
 
     params = node_parameters(scn, controller, realtime, seed)
-    work = Path(out_dir) if out_dir else Path(tempfile.mkdtemp(prefix=f"twbr-{scn.name}-"))
+    ctl_name = params.get("controller", {}).get("controller")
+    work = Path(out_dir) if out_dir else Path("bags") / f"{scn.name}-{ctl_name or 'none'}-{time.strftime('%Y%m%d-%H%M%S')}"
     work.mkdir(parents=True, exist_ok=True)
+    bag_dir = work / "bag"
+    if bag_dir.exists():
+        shutil.rmtree(bag_dir)
     samples: list[tuple[float, ...]] = []
-    odom: list[tuple[float, float, float]] = []
-    cmds: list[tuple[float, float, float]] = []
     walls: list[float] = []
     with allocate_domain_id() as lease:
         ctx = rclpy.Context()
@@ -143,37 +141,25 @@ def run_scenario(
 
         def on_gt(msg: Odometry) -> None:
             p, o, tw = msg.pose.pose.position, msg.pose.pose.orientation, msg.twist.twist
-            t = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
             walls.append(time.monotonic())
-            samples.append(odom_sample(t, (p.x, p.y, p.z), (o.x, o.y, o.z, o.w), (tw.linear.x, tw.linear.y, tw.linear.z), (tw.angular.x, tw.angular.y, tw.angular.z)))
+            samples.append(odom_sample(msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9, (p.x, p.y, p.z), (o.x, o.y, o.z, o.w), (tw.linear.x, tw.linear.y, tw.linear.z), (tw.angular.x, tw.angular.y, tw.angular.z)))
 
-        from rclpy.qos import QoSProfile
-        from std_msgs.msg import Empty
-
-        deep = QoSProfile(depth=OBS_QOS_DEPTH)
-        observer.create_subscription(Odometry, "ground_truth/odom", on_gt, deep)
-        watched = ["ground_truth/odom"] + (["odom", "cmd_vel"] if "planner" in params and "odometry" in params else [])
-        if "odometry" in params:
-            observer.create_subscription(
-                Odometry, "odom",
-                lambda m: odom.append((m.header.stamp.sec + m.header.stamp.nanosec * 1e-9, m.pose.pose.position.x, m.pose.pose.position.y)), deep,
-            )
+        observer.create_subscription(Odometry, "ground_truth/odom", on_gt, QoSProfile(depth=OBS_QOS_DEPTH))
+        expected = ["/ground_truth/odom", "/imu", "/joint_states", "/clock"]
+        if "controller" in params:
+            expected.append("/joint_command")
         if "planner" in params:
-            if params["planner"].get("stamped"):
-                observer.create_subscription(
-                    TwistStamped, "cmd_vel",
-                    lambda m: cmds.append((m.header.stamp.sec + m.header.stamp.nanosec * 1e-9, m.twist.linear.x, m.twist.angular.z)), deep,
-                )
-            else:
-                observer.create_subscription(
-                    Twist, "cmd_vel", lambda m: cmds.append((samples[-1][0] if samples else 0.0, m.linear.x, m.angular.z)), deep
-                )
+            expected += ["/cmd_vel", "/planner/target", "/odom"]
         ex = SingleThreadedExecutor(context=ctx)
         ex.add_node(observer)
         group = ProcessGroup(env=node_env(lease.domain_id), log_dir=work / "logs")
         limit = wall_timeout if wall_timeout is not None else max(120.0, 3.0 * scn.duration + 60.0)
         t0 = time.monotonic()
         try:
+            if record:
+                rfile = work / "recorder.params.yaml"
+                rfile.write_text(yaml.safe_dump({"recorder": {"ros__parameters": {"output": str(bag_dir), "use_sim_time": not realtime}}}))
+                group.start("recorder", [str(Path(executable("plant")).with_name("twbr-recorder")), "--ros-args", "--params-file", str(rfile)])
             specs = []
             for node, p in params.items():
                 pfile = work / f"{node}.params.yaml"
@@ -182,17 +168,28 @@ def run_scenario(
                 if not single_process:
                     group.start(node, [executable(node), "--ros-args", "-r", f"__node:={node}", "--params-file", str(pfile)])
             if single_process:
-                graph_exe = str(Path(executable("plant")).with_name("twbr-graph"))
-                group.start("plant", [graph_exe, *specs])
+                group.start("plant", [str(Path(executable("plant")).with_name("twbr-graph")), *specs])
             plant = next(m for m in group.procs if m.name == "plant")
             ready_pub = None
             heard_all: float | None = None
+
+            def everyone_listening() -> bool:
+                if observer.count_publishers("ground_truth/odom") == 0:
+                    return False
+                if not record:
+                    return True
+                for topic in expected:
+                    subs = observer.get_subscriptions_info_by_topic(topic)
+                    if not any(i.node_name == "recorder" for i in subs):
+                        return False
+                return True
+
             while time.monotonic() - t0 < limit:
                 ex.spin_once(timeout_sec=0.05)
                 if ready_pub is None:
-                    # Lockstep starts only after this observer has matched every publisher it
-                    # records: nothing from t = 0 on is lost to discovery.
-                    if heard_all is None and all(observer.count_publishers(t) > 0 for t in watched):
+                    # Lockstep starts only once the recorder subscribes to every topic of the
+                    # graph and this observer hears the plant: nothing from t = 0 on is lost.
+                    if heard_all is None and everyone_listening():
                         heard_all = time.monotonic()
                     if heard_all is not None and time.monotonic() - heard_all > 0.5:
                         ready_pub = observer.create_publisher(Empty, READY_TOPIC, 1)
@@ -203,47 +200,35 @@ def run_scenario(
                 dead = [m.name for m in group.procs if m.proc.poll() is not None and m.name != "plant"]
                 if dead and not samples:
                     break
-            for _ in range(20):  # drain what is still queued
-                ex.spin_once(timeout_sec=0.01)
+            for _ in range(20):  # let the recorder drain what is still in flight
+                ex.spin_once(timeout_sec=0.02)
         finally:
-            codes = group.stop()
+            rec = [m for m in group.procs if m.name == "recorder"]
+            others = ProcessGroup(env=group.env, procs=[m for m in group.procs if m.name != "recorder"])
+            codes = others.stop()
+            codes.update(ProcessGroup(env=group.env, procs=rec).stop(grace=30.0))  # SIGINT: finalize the bag
             ex.shutdown()
             observer.destroy_node()
             rclpy.try_shutdown(context=ctx)
+    wall = walls[-1] - walls[0] if len(walls) > 1 else 0.0
     failures: list[str] = []
     if not samples:
         failures.append("no ground truth received (see the node logs in " + str(work / "logs") + ")")
-        return RunResult(scn.name, params.get("controller", {}).get("controller"), {}, False, failures, 0.0, lease.domain_id, work, codes)
-    traj = Trajectory.from_samples(samples)
-    import numpy as np
-
-    np.savetxt(work / "ground_truth.csv", np.asarray(samples), delimiter=",", header="t,x,y,yaw,pitch,v,yaw_rate", comments="")
-    if cmds:
-        np.savetxt(work / "cmd_vel.csv", np.asarray(cmds), delimiter=",", header="t,v,yaw_rate", comments="")
-    fall_limit = float(params.get("plant", {}).get("fall_limit", 1.0))
-    wall = walls[-1] - walls[0] if len(walls) > 1 else 0.0
+        return RunResult(scn.name, ctl_name, {}, False, failures, 0.0, lease.domain_id, work, codes)
     expect = scn.expect
-    if "planner" in params:
-        summary = summarize_run(
-            traj, Commands.from_samples(cmds) if cmds else None, target_function(params["planner"]),
-            float(expect.get("reach", 0.25)), fall_limit, scn.duration,
-        )
-        if not summary["reached"]:
-            failures.append(f"target not reached (closest {summary['min_distance']:.3f} m > {expect.get('reach', 0.25)} m)")
+    fall_limit = float(params.get("plant", {}).get("fall_limit", 1.0))
+    if record:
+        summary = analyze(bag_dir, float(expect.get("reach", 0.25)), fall_limit, scn.duration)
+        summary["bag"] = str(bag_dir)
+        if plot and "planner" in params:
+            summary["figure"] = str(plot_bag(bag_dir, work / "run.png", f"{scn.name} with {ctl_name}"))
     else:
-        summary = summarize_fall(traj, fall_limit)
-        summary["sim_time"] = float(traj.t[-1] - traj.t[0])
-    if "planner" in params and plot:
-        from twbr_ros.plots import plot_run
-
-        summary["figure"] = str(plot_run(
-            traj, work / "run.png", Commands.from_samples(cmds) if cmds else None,
-            target_function(params["planner"]), f"{scn.name} with {params.get('controller', {}).get('controller', '-')}",
-        ))
-    if odom:
-        summary["odometry_drift"] = odometry_drift(traj, odom)
+        summary = summarize_fall(Trajectory.from_samples(samples), fall_limit)
+        summary["sim_time"] = float(samples[-1][0] - samples[0][0])
+    if "reached" in summary and not summary["reached"]:
+        failures.append(f"target not reached (closest {summary['min_distance']:.3f} m > {expect.get('reach', 0.25)} m)")
     if "max_pitch" in expect and summary.get("max_abs_pitch", 0.0) >= float(expect["max_pitch"]):
         failures.append(f"|pitch| reached {summary['max_abs_pitch']:.3f} rad (limit {expect['max_pitch']})")
     if bool(expect.get("fall", False)) != summary["fell"]:
         failures.append("robot fell" if summary["fell"] else "robot did not fall")
-    return RunResult(scn.name, params.get("controller", {}).get("controller"), summary, not failures, failures, wall, lease.domain_id, work, codes)
+    return RunResult(scn.name, ctl_name, summary, not failures, failures, wall, lease.domain_id, work, codes)

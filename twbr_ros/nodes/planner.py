@@ -1,6 +1,7 @@
 """``twbr-planner``: artificial potential field planner (thesis chapter 3): ``odom`` (and
 ``goal_pose``) in, ``cmd_vel`` setpoints out (``linear.x`` forward speed, ``angular.z`` yaw
-rate), one per odom message. Reports "goal reached" on ``/diagnostics``."""
+rate), one per odom message, and the target it steered for on ``planner/target``
+(PointStamped, for analysis of moving targets). Reports "goal reached" on ``/diagnostics``."""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ import math
 from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
+from geometry_msgs.msg import PointStamped, PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
 
@@ -67,6 +68,7 @@ class PlannerNode(Node):
         msg_type = TwistStamped if p["stamped"] else Twist
         self.pub = self.create_publisher(msg_type, "cmd_vel", 100)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        self.pub_target = self.create_publisher(PointStamped, "planner/target", 100)
         self.create_subscription(Odometry, "odom", self._on_odom, 10)
         self.create_subscription(PoseStamped, "goal_pose", self._on_goal, 10)
         self.create_timer(1.0, self._publish_diagnostics)
@@ -101,6 +103,11 @@ class PlannerNode(Node):
             self.reached_at = t
             self.get_logger().info(f"goal reached at t={t:.2f} s (distance {sp.distance:.3f} m)")
             self._publish_diagnostics()
+        target = PointStamped()
+        target.header.stamp = msg.header.stamp
+        target.header.frame_id = msg.header.frame_id
+        target.point.x, target.point.y = gx, gy
+        self.pub_target.publish(target)
         tw = Twist()
         tw.linear.x, tw.angular.z = sp.v, sp.yaw_rate
         if self.p["stamped"]:
