@@ -9,9 +9,8 @@ Files are written unbuffered, so every complete chunk is on disk even if the wri
 
 from __future__ import annotations
 
-import math
 import os
-import re
+import struct
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterator, NamedTuple
@@ -291,7 +290,7 @@ def read_messages(path: str | Path, topics: set[str] | None = None, allow_trunca
                 reader = make_reader(stream)
                 for schema, channel, msg in reader.iter_messages(topics=list(topics) if topics else None, log_time_order=not allow_truncated):
                     yield RawMessage(channel.topic, schema.name if schema else "", msg.log_time, msg.data)
-            except (McapError, EOFError, ValueError, KeyError) as err:
+            except (McapError, EOFError, ValueError, KeyError, struct.error) as err:
                 if allow_truncated:
                     return
                 raise BagError(f"{f}: unreadable or truncated MCAP ({type(err).__name__}: {err}); try: twbr bag recover {Path(path)}") from err
@@ -354,7 +353,7 @@ def recover(path: str | Path) -> tuple[Path, int]:
                         qos = yaml.safe_load(ch.metadata.get("offered_qos_profiles", "[]") or "[]")
                         prev = topics.get(ch.topic, (typ, qos, 0))
                         topics[ch.topic] = (typ, qos, prev[2] + 1)
-            except (McapError, EOFError, ValueError, OSError):
+            except (McapError, EOFError, ValueError, OSError, struct.error):
                 pass  # the tail after the last complete record is what the crash cost
             w.finish()
         infos.append((f.name, start or 0, (end or 0) - (start or 0), count))

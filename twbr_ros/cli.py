@@ -64,6 +64,68 @@ def _cmd_demo(ns: argparse.Namespace) -> int:
     return _cmd_run(ns)
 
 
+def _cmd_analyze(ns: argparse.Namespace) -> int:
+    from twbr_ros.analysis import analyze, plot_bag
+
+    summary = analyze(ns.bag, ns.tolerance)
+    if ns.plot:
+        summary["figure"] = str(plot_bag(ns.bag, ns.plot))
+    if ns.json:
+        print(json.dumps(summary))
+        return 0
+    for k, v in summary.items():
+        print(f"{k:20s} {v:.4f}" if isinstance(v, float) else f"{k:20s} {v}")
+    return 0
+
+
+def _cmd_compare(ns: argparse.Namespace) -> int:
+    from twbr_ros.analysis import analyze, load_run
+    from twbr_ros.plots import plot_compare
+
+    keys = ("reached", "time_to_reach", "final_distance", "max_abs_pitch", "rms_speed_error", "rms_yaw_rate_error", "fell")
+    rows = [(b, analyze(b, ns.tolerance)) for b in ns.bags]
+    print("| bag | " + " | ".join(keys) + " |")
+    print("|---|" + "---|" * len(keys))
+    for b, s in rows:
+        cells = [("-" if s.get(k) is None else (f"{s[k]:.3f}" if isinstance(s.get(k), float) else str(s[k]))) for k in keys]
+        print(f"| {b} | " + " | ".join(cells) + " |")
+    if ns.plot:
+        plot_compare([(str(b), load_run(b)) for b in ns.bags], Path(ns.plot))
+        print(f"figure: {ns.plot}")
+    return 0
+
+
+def _cmd_recover(ns: argparse.Namespace) -> int:
+    from twbr_ros.bag import recover
+
+    path, n = recover(ns.bag)
+    print(f"recovered {n} messages into {path}")
+    return 0
+
+
+def _cmd_play(ns: argparse.Namespace) -> int:
+    import rclpy
+    from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+
+    from twbr_ros.nodes.player import PlayerNode
+
+    rclpy.init()
+    node = None
+    try:
+        node = PlayerNode(Path(ns.bag), ns.rate, set(ns.topics) if ns.topics else None, ns.clock, ns.loop, ns.delay, ns.wait_for_subscribers)
+        ex = SingleThreadedExecutor()
+        ex.add_node(node)
+        ex.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            print(f"played {node.published} messages")
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="twbr", description="twbr_ros tools: run thesis scenarios and more.")
     sub = ap.add_subparsers(dest="command", required=True)
@@ -78,6 +140,30 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print the summary as one JSON line")
     p.add_argument("--single-process", action="store_true", help="compose every node in one process (twbr-graph) instead of one process each")
     p.set_defaults(func=_cmd_run)
+    p = sub.add_parser("analyze", help="a run's metrics (and figure) from its bag alone")
+    p.add_argument("bag")
+    p.add_argument("--json", action="store_true")
+    p.add_argument("--plot", metavar="FILE.png")
+    p.add_argument("--tolerance", type=float, default=0.25, help="goal distance that counts as reached [m]")
+    p.set_defaults(func=_cmd_analyze)
+    p = sub.add_parser("compare", help="one table (and overlay figure) for several bags")
+    p.add_argument("bags", nargs="+")
+    p.add_argument("--plot", metavar="FILE.png")
+    p.add_argument("--tolerance", type=float, default=0.25)
+    p.set_defaults(func=_cmd_compare)
+    p = sub.add_parser("play", help="republish a bag with its recorded timing and QoS")
+    p.add_argument("bag")
+    p.add_argument("--rate", type=float, default=1.0)
+    p.add_argument("--topics", nargs="*")
+    p.add_argument("--clock", action="store_true", help="publish /clock from the log times")
+    p.add_argument("--loop", action="store_true")
+    p.add_argument("--delay", type=float, default=0.0, help="seconds to wait before playing")
+    p.add_argument("--wait-for-subscribers", action="store_true", help="start once every played topic has a subscriber")
+    p.set_defaults(func=_cmd_play)
+    bag = sub.add_parser("bag", help="bag maintenance").add_subparsers(dest="bag_command", required=True)
+    p = bag.add_parser("recover", help="rebuild a readable bag after the recorder was killed")
+    p.add_argument("bag")
+    p.set_defaults(func=_cmd_recover)
     p = sub.add_parser("demo", help="the README's demo: navigate to (-10, 10) with PID, summary and figure")
     p.add_argument("--out", help="output directory (default bags/demo-navigate-pid)")
     p.set_defaults(func=_cmd_demo)

@@ -42,6 +42,8 @@ class Trajectory:
         a = np.asarray(samples, dtype=float).reshape(-1, 7)
         order = np.argsort(a[:, 0], kind="stable")
         a = a[order]
+        if len(a):  # a sample re-sent at lockstep start-up appears twice: keep one per stamp
+            a = a[np.append(np.diff(a[:, 0]) != 0, True)]
         return cls(*(a[:, i] for i in range(7)))
 
 

@@ -59,3 +59,27 @@ def plot_run(
     fig.savefig(path, dpi=90)
     plt.close(fig)
     return path
+
+
+def plot_compare(runs: list[tuple[str, "object"]], path: Path) -> Path:
+    """Overlay several runs (``(label, RunData)``): XY paths and pitch."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.5))
+    for label, run in runs:
+        tr = run.traj
+        ax[0].plot(tr.x, tr.y, label=label)
+        ax[1].plot(tr.t - tr.t[0], tr.pitch, label=label)
+    ax[0].set_xlabel("x [m]")
+    ax[0].set_ylabel("y [m]")
+    ax[0].axis("equal")
+    ax[1].set_xlabel("t [s]")
+    ax[1].set_ylabel("pitch [rad]")
+    ax[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return Path(path)
