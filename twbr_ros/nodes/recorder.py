@@ -113,6 +113,7 @@ class RecorderNode(Node):
 
             def on_msg(data: bytes, topic: str = topic) -> None:
                 self._write(topic, data)
+                self._drain(topic)
 
             def on_lost(info: Any) -> None:
                 self.lost += int(getattr(info, "total_count_change", 1))
@@ -125,6 +126,19 @@ class RecorderNode(Node):
         if self.closed:
             return
         self.writer.write(topic, self.get_clock().now().nanoseconds, bytes(data))
+
+    def _drain(self, topic: str, limit: int = 1000) -> None:
+        """Take what else is queued on this subscription now, as the executor would one wake-up
+        at a time: one wake-up per burst instead of per message keeps up with 10 kmsg/s."""
+        sub = self.subs[topic]
+        now = self.get_clock().now().nanoseconds
+        with sub.handle:
+            for _ in range(limit):
+                taken = sub.handle.take_message(sub.msg_type, True)
+                if taken is None:
+                    return
+                if not self.closed:
+                    self.writer.write(topic, now, bytes(taken[0]))
 
     def _publish_diagnostics(self) -> None:
         st = DiagnosticStatus(name=f"{self.get_name()}: recorder", hardware_id="twbr")
