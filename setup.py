@@ -21,6 +21,7 @@ NODES = {
     "twbr-controller": "twbr_ros.nodes.controller:main",
     "twbr-planner": "twbr_ros.nodes.planner:main",
     "twbr-odometry": "twbr_ros.nodes.odometry:main",
+    "twbr-disturbance": "twbr_ros.nodes.disturbance:main",
     "twbr-graph": "twbr_ros.nodes.graph:main",
     "twbr-recorder": "twbr_ros.nodes.recorder:main",
 }

@@ -50,3 +50,16 @@ def test_balance_catches_a_lean_and_composition_changes_nothing():
     single = run_json("balance", "--single-process", timeout=120)
     for key in ("pitch_at_end", "rolled", "fell", "samples"):
         assert single[key] == out[key], key
+
+
+def test_pid_rejects_the_impulse_train_on_the_real_graph():
+    out = run_json("impulse", "--controller", "pid", timeout=180)
+    assert not out["fell"]
+    assert out["largest_rejected"] >= 50.0  # the thesis PID rejected 50 N and fell at 75 N
+    assert out["max_abs_force"] == 225.0  # the disturbance node really pushed, up to the cap
+
+
+def test_lqr_holds_the_ramp_on_the_real_graph():
+    out = run_json("ramp", "--controller", "lqr", timeout=180)
+    assert out["passed"] and not out["fell"]
+    assert out["max_abs_force"] == pytest.approx(20.0)

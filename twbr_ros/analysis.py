@@ -11,7 +11,7 @@ from typing import Any, Callable
 import numpy as np
 
 from twbr_ros.bag import BagError, deserialize, read_messages
-from twbr_ros.metrics import Commands, Trajectory, odom_sample, summarize_fall, summarize_run
+from twbr_ros.metrics import Commands, Trajectory, disturbance_metrics, odom_sample, summarize_fall, summarize_run
 
 TOPICS = {"/ground_truth/odom", "/cmd_vel", "/planner/target", "/odom", "/disturbance", "/diagnostics"}
 
@@ -92,6 +92,8 @@ def analyze(path: str | Path, tolerance: float = 0.25, fall_limit: float = 1.0, 
         out["sim_time"] = float(run.traj.t[-1] - run.traj.t[0])
     else:
         out = summarize_run(run.traj, run.cmds, target, tolerance, fall_limit, duration)
+    if len(run.force):
+        out.update(disturbance_metrics(run.traj, run.force, fall_limit))
     if len(run.odom):
         t, x, y = run.odom[-1]
         i = int(np.argmin(np.abs(run.traj.t - t)))

@@ -126,6 +126,16 @@ def _cmd_play(ns: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_matrix(ns: argparse.Namespace) -> int:
+    from twbr_ros.matrix import run_matrix
+
+    out = Path(ns.out)
+    run_matrix(ns.controllers, ns.scenarios, out, ns.seed)
+    print((out / "matrix.md").read_text())
+    print(f"written: {out / 'matrix.md'}, {out / 'matrix.csv'}, {out / 'matrix.png'}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="twbr", description="twbr_ros tools: run thesis scenarios and more.")
     sub = ap.add_subparsers(dest="command", required=True)
@@ -164,6 +174,12 @@ def build_parser() -> argparse.ArgumentParser:
     p = bag.add_parser("recover", help="rebuild a readable bag after the recorder was killed")
     p.add_argument("bag")
     p.set_defaults(func=_cmd_recover)
+    p = sub.add_parser("matrix", help="every controller x robustness scenario, as a Markdown/CSV table and a figure")
+    p.add_argument("--controllers", nargs="+", default=["pid", "hsmc", "lqr"])
+    p.add_argument("--scenarios", nargs="+", default=["impulse", "step", "ramp", "mass"])
+    p.add_argument("--out", default="bags/matrix")
+    p.add_argument("--seed", type=int, default=0)
+    p.set_defaults(func=_cmd_matrix)
     p = sub.add_parser("demo", help="the README's demo: navigate to (-10, 10) with PID, summary and figure")
     p.add_argument("--out", help="output directory (default bags/demo-navigate-pid)")
     p.set_defaults(func=_cmd_demo)

@@ -27,8 +27,10 @@ def run_loop(
     reference: Callable[[float, np.ndarray], Reference],
     duration: float,
     rate: float,
+    push: Callable[[float], float] | None = None,
 ) -> LoopLog:
-    """Run ``duration`` seconds; ``reference(t, state)`` gives the setpoint at each sample."""
+    """Run ``duration`` seconds; ``reference(t, state)`` gives the setpoint at each sample and
+    ``push(t)`` a horizontal force [N] at the axle along the heading, held over the step."""
     sim = PlantSim(plant)
     dt = 1.0 / rate
     n = int(round(duration * rate))
@@ -41,6 +43,8 @@ def run_loop(
         ref = reference(t, sim.state)
         tau = controller.compute(meas, ref)
         ts[k], states[k], torques[k], refs[k] = t, sim.state, tau, ref
+        if push is not None:
+            sim.set_wrench("base_footprint", (push(t), 0.0, 0.0), (0.0, 0.0, 0.0))
         sim.step(dt, *tau)
         if sim.fallen:
             return LoopLog(ts[: k + 1], states[: k + 1], torques[: k + 1], refs[: k + 1], True)

@@ -128,3 +128,40 @@ def summarize_run(
     out["sim_time"] = float(t[-1] - t0)
     out["samples"] = int(len(t))
     return out
+
+
+def disturbance_metrics(traj: Trajectory, force: np.ndarray, fall_limit: float = 1.0, settle_band: float = 0.02) -> dict[str, Any]:
+    """What the pushes did: for each pulse (a force onset after zero), its magnitude, whether the
+    robot was still up when the next one came (rejected), and how long |pitch| took to return
+    within ``settle_band`` for good; plus the force at the moment of a fall."""
+    out: dict[str, Any] = {}
+    if len(force) == 0 or len(traj.t) == 0:
+        return out
+    t0 = traj.t[0]
+    ft, fv = force[:, 0], force[:, 1]
+    fallen = np.abs(traj.pitch) > fall_limit
+    fall_t = traj.t[int(np.argmax(fallen))] if fallen.any() else math.inf
+    out["force_at_fall"] = float(fv[max(0, int(np.searchsorted(ft, fall_t)) - 1)]) if fallen.any() else None
+    out["max_abs_force"] = float(np.max(np.abs(fv)))
+    nz = fv != 0
+    onsets = np.flatnonzero(nz & ~np.concatenate([[False], nz[:-1]]))
+    pulses = []
+    for j, i in enumerate(onsets):
+        start = ft[i]
+        end_i = i
+        while end_i + 1 < len(fv) and fv[end_i + 1] != 0:
+            end_i += 1
+        nxt = ft[onsets[j + 1]] if j + 1 < len(onsets) else traj.t[-1]
+        if j + 1 == len(onsets) and nxt - start < 0.5:
+            continue  # the run ends before this pulse could be judged
+        window = (traj.t >= ft[end_i]) & (traj.t < nxt)
+        out_band = window & (np.abs(traj.pitch) > settle_band)
+        settle = float(traj.t[np.flatnonzero(out_band)[-1]] - start) if out_band.any() else 0.0
+        pulses.append({"t": float(start - t0), "force": float(fv[i]), "rejected": bool(fall_t >= nxt), "settling_time": settle if fall_t >= nxt else None})
+    if len(onsets) > 1:  # a pulse train
+        out["pulses"] = pulses
+        rejected = [abs(p["force"]) for p in pulses if p["rejected"]]
+        out["largest_rejected"] = max(rejected) if rejected else 0.0
+        settles = [p["settling_time"] for p in pulses if p["settling_time"] is not None]
+        out["max_settling_time"] = max(settles) if settles else None
+    return out

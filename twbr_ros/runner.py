@@ -71,6 +71,8 @@ def node_parameters(scn: Scenario, controller: str | None, realtime: bool, seed:
             subs = ["ground_truth/odom"]
             if has_planner:
                 pubs += ["cmd_vel", "odom"]
+            if "disturbance" in nodes:
+                pubs += ["disturbance"]
             if "controller" in nodes:
                 subs += ["imu", "joint_states"]
             p.setdefault("wait_for_publishers", pubs or [""])
@@ -150,6 +152,8 @@ def run_scenario(
             expected.append("/joint_command")
         if "planner" in params:
             expected += ["/cmd_vel", "/planner/target", "/odom"]
+        if "disturbance" in params:
+            expected.append("/disturbance")
         ex = SingleThreadedExecutor(context=ctx)
         ex.add_node(observer)
         group = ProcessGroup(env=node_env(lease.domain_id), log_dir=work / "logs")

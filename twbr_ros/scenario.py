@@ -16,6 +16,7 @@ NODE_EXECUTABLES = {
     "odometry": "twbr-odometry",
     "planner": "twbr-planner",
     "controller": "twbr-controller",
+    "disturbance": "twbr-disturbance",
 }
 
 
@@ -31,6 +32,7 @@ class Scenario:
     nodes: dict[str, dict[str, Any]]
     expect: dict[str, Any] = field(default_factory=dict)
     controller: str = "pid"
+    sweep: dict[str, list[float]] = field(default_factory=dict)
     path: Path | None = None
 
 
@@ -56,7 +58,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         raise ScenarioError(f"{path}: not valid YAML ({err})") from err
     if not isinstance(data, dict):
         raise ScenarioError(f"{path}: expected a mapping")
-    unknown = set(data) - {"name", "description", "duration", "nodes", "expect", "controller"}
+    unknown = set(data) - {"name", "description", "duration", "nodes", "expect", "controller", "sweep"}
     if unknown:
         raise ScenarioError(f"{path}: unknown keys {sorted(unknown)}")
     try:
@@ -78,5 +80,6 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         nodes={k: dict(v or {}) for k, v in nodes.items()},
         expect=dict(data.get("expect") or {}),
         controller=str(data.get("controller", "pid")),
+        sweep={k: [float(x) for x in v] for k, v in (data.get("sweep") or {}).items()},
         path=path,
     )

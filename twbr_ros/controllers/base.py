@@ -58,6 +58,7 @@ def register(name: str) -> Callable[[type[Controller]], type[Controller]]:
 
 def make_controller(name: str, gains: dict[str, Any], robot: RobotParams, dt: float, torque_limit: float) -> Controller:
     """Instantiate a registered law; an unknown name lists the valid ones."""
+    import twbr_ros.controllers.model_based  # noqa: F401  (registers hsmc, lqr)
     import twbr_ros.controllers.pid  # noqa: F401  (registers itself)
 
     if name not in REGISTRY:

@@ -58,7 +58,8 @@ class ControllerNode(Node):
         p = declare_schema(self, SCHEMA, "controller", "controller.yaml")
         self.p = p
         try:
-            import twbr_ros.controllers.pid  # noqa: F401  (fills the registry)
+            import twbr_ros.controllers.model_based  # noqa: F401  (fills the registry)
+            import twbr_ros.controllers.pid  # noqa: F401
 
             if p["controller"] not in REGISTRY:
                 raise ControllerError(f"unknown controller {p['controller']!r}; valid: {', '.join(sorted(REGISTRY))}")

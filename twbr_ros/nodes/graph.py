@@ -20,11 +20,12 @@ from twbr_ros.netdefaults import apply_network_defaults
 
 def _classes() -> dict[str, Any]:
     from twbr_ros.nodes.controller import ControllerNode
+    from twbr_ros.nodes.disturbance import DisturbanceNode
     from twbr_ros.nodes.odometry import OdometryNode
     from twbr_ros.nodes.planner import PlannerNode
     from twbr_ros.nodes.plant import PlantNode
 
-    return {"plant": PlantNode, "controller": ControllerNode, "planner": PlannerNode, "odometry": OdometryNode}
+    return {"plant": PlantNode, "controller": ControllerNode, "planner": PlannerNode, "odometry": OdometryNode, "disturbance": DisturbanceNode}
 
 
 def main(args: list[str] | None = None) -> int:
