@@ -19,7 +19,7 @@ from twbr_ros.plant_core import quaternion_yaw_pitch
 def test_unknown_controller_fails_at_start_listing_valid_ones():
     res = run_exe("twbr-controller", "--ros-args", "-p", "controller:=fuzzy", timeout=30)
     assert res.returncode == 2
-    assert res.stderr.strip() == "twbr-controller: unknown controller 'fuzzy'; valid: pid"
+    assert res.stderr.strip() == "twbr-controller: unknown controller 'fuzzy'; valid: hsmc, hsmc_adaptive, lqr, pid"
 
 
 class Rig(Node):

@@ -69,3 +69,13 @@ def test_lqr_holds_step_and_ramp_pushes():
     for push in (Step(5.0, 1.0).force, lambda t: min(2.0 * t, 20.0)):
         log = run_loop(law("lqr"), PlantConfig(torque_limit=50.0), lambda t, s: Reference(), 10.0, RATE, push=push)
         assert not log.fell and np.max(np.abs(log.state[:, 3])) < 0.3
+
+
+def test_adaptive_switching_gain_grows_under_a_sustained_push_and_stays_bounded():
+    c = law("hsmc_adaptive")
+    log = run_loop(c, PlantConfig(torque_limit=50.0), lambda t, s: Reference(), 6.0, RATE, push=lambda t: min(2.0 * t, 20.0))
+    assert not log.fell
+    assert c.g["eta1"] < c.eta <= c.eta_max  # grew above the thesis' eta1, within its bound
+    calm = law("hsmc_adaptive")
+    run_loop(calm, PlantConfig(), lambda t, s: Reference(), 3.0, RATE)
+    assert calm.eta < c.eta

@@ -175,7 +175,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("bag")
     p.set_defaults(func=_cmd_recover)
     p = sub.add_parser("matrix", help="every controller x robustness scenario, as a Markdown/CSV table and a figure")
-    p.add_argument("--controllers", nargs="+", default=["pid", "hsmc", "lqr"])
+    p.add_argument("--controllers", nargs="+", default=["pid", "hsmc", "hsmc_adaptive", "lqr"])
     p.add_argument("--scenarios", nargs="+", default=["impulse", "step", "ramp", "mass"])
     p.add_argument("--out", default="bags/matrix")
     p.add_argument("--seed", type=int, default=0)

@@ -11,7 +11,7 @@ from typing import Any
 from twbr_ros.runner import run_scenario
 from twbr_ros.scenario import load_scenario
 
-COLUMNS = ("controller", "impulse survived", "impulse max abs pitch [rad]", "largest impulse rejected [N]", "max settling after an impulse [s]", "step 5 N held", "ramp held (20 N)", "ramp force at failure [N]", "lightest mass held [kg]", "heaviest mass held [kg]")
+COLUMNS = ("controller", "impulse survived", "impulse max abs pitch [rad]", "largest impulse rejected [N]", "max settling after an impulse [s]", "step 5 N held", "ramp held (20 N)", "ramp force at failure [N]", "ramp final speed [m/s]", "lightest mass held [kg]", "heaviest mass held [kg]")
 
 
 def _fmt(v: Any) -> str:
@@ -22,6 +22,9 @@ def _fmt(v: Any) -> str:
     if isinstance(v, float):
         return f"{v:.3g}"
     return str(v)
+
+
+DEFAULT_CONTROLLERS = ("pid", "hsmc", "hsmc_adaptive", "lqr")
 
 
 def run_matrix(controllers: list[str], scenarios: list[str], out: Path, seed: int = 0, log=print) -> list[dict[str, Any]]:
@@ -57,6 +60,7 @@ def run_matrix(controllers: list[str], scenarios: list[str], out: Path, seed: in
             elif name == "ramp":
                 row["ramp held (20 N)"] = not s["fell"]
                 row["ramp force at failure [N]"] = s.get("force_at_fall")
+                row["ramp final speed [m/s]"] = s.get("final_speed")
         rows.append(row)
     with open(out / "matrix.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=COLUMNS)

@@ -60,6 +60,7 @@ def summarize_fall(traj: Trajectory, fall_limit: float = 1.0) -> dict[str, Any]:
         "pitch_at_end": float(traj.pitch[i]),
         "max_abs_pitch": float(np.max(np.abs(traj.pitch[: i + 1]))),
         "rolled": float(traj.x[i] - traj.x[0]),
+        "final_speed": float(traj.v[i]),
         "samples": int(len(traj.t)),
     }
 

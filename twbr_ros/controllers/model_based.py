@@ -152,3 +152,38 @@ class LQRController(Controller):
         u = -float(self.k_fwd @ np.array([ev, meas.pitch, meas.pitch_rate, self.int_v]))
         phi = -float(self.k_yaw @ np.array([er, self.int_r]))
         return self.split(u, phi)
+
+
+@register("hsmc_adaptive")
+class AdaptiveHSMCController(HSMCController):
+    """HSMC with a bounded, time-varying switching gain (the thesis' future work): eta1 grows with
+    a sustained sliding error and relaxes back when it is gone,
+
+        d(eta)/dt = gamma |S| - sigma (eta - eta1),   eta1 <= eta <= eta_max,
+
+    so eta stays at least the thesis' eta1, which keeps eq. (88)'s reaching condition satisfied,
+    and grows only while a persistent disturbance (a ramp) holds S away from zero."""
+
+    def __init__(self, gains, robot, dt, torque_limit) -> None:
+        extra = ("gamma", "sigma", "eta_max")
+        missing = [k for k in extra if k not in gains]
+        if missing:
+            raise ControllerError(f"hsmc_adaptive: missing gains {missing}")
+        self.gamma, self.sigma, self.eta_max = (float(gains[k]) for k in extra)
+        super().__init__(gains, robot, dt, torque_limit)
+
+    def reset(self) -> None:
+        super().reset()
+        self.eta = self.g["eta1"] if hasattr(self, "g") else 0.0
+
+    def compute(self, meas: Measurement, ref: Reference) -> tuple[float, float]:
+        g = self.g
+        s = g["a"] * (g["lambda1"] * meas.pitch + meas.pitch_rate) + (g["lambda2"] * self.e_x + (meas.v - ref.v))
+        self.eta += (self.gamma * abs(s) - self.sigma * (self.eta - g["eta1"])) * self.dt
+        self.eta = min(max(self.eta, g["eta1"]), self.eta_max)
+        base = g["eta1"]
+        g["eta1"] = self.eta
+        try:
+            return super().compute(meas, ref)
+        finally:
+            g["eta1"] = base
