@@ -31,6 +31,7 @@ from sensor_msgs.msg import Imu, JointState
 
 from twbr_ros.model.params import ParameterError, RobotParams, default_robot_yaml
 from twbr_ros.nodes.common import Param, StartupError, declare_schema, hot_publisher, hot_subscription, run_node, schema_help
+from twbr_ros.model.dynamics import saturate
 from twbr_ros.plant_core import PlantConfig, PlantSim, RejectedInput, parse_joint_command
 
 SCHEMA = (
@@ -224,6 +225,7 @@ class PlantNode(Node):
             self.counts["command_timeouts"] += 1
             self.timed_out = True
             self.get_logger().warning(f"joint_command older than {timeout:g} s: applying zero torque")
+            self.sim.applied = (0.0, 0.0)
             self._publish_diagnostics()
         return (0.0, 0.0)
 
@@ -231,7 +233,9 @@ class PlantNode(Node):
         was_fallen = self.sim.fallen
         if not was_fallen:
             self.sim.step(duration, *tau)
-        else:
+        else:  # lying on the ground: the motors still take commands, the body does not move
+            lim = self.sim.config.torque_limit
+            self.sim.applied = (saturate(tau[0], lim), saturate(tau[1], lim))
             self.sim.time += duration
         if self.sim.fallen and not was_fallen:
             self.get_logger().error(
