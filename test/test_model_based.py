@@ -79,3 +79,20 @@ def test_adaptive_switching_gain_grows_under_a_sustained_push_and_stays_bounded(
     calm = law("hsmc_adaptive")
     run_loop(calm, PlantConfig(), lambda t, s: Reference(), 3.0, RATE)
     assert calm.eta < c.eta
+
+
+def test_sliding_surface_zero_dynamics_table4_unstable_ours_stable():
+    from twbr_ros.controllers.model_based import sliding_zero_dynamics
+
+    r = RobotParams()
+    assert max(sliding_zero_dynamics(r, 2.225, 1.8, 5.5).real) > 0  # thesis Table 4 on this model
+    g = yaml.safe_load(config_path("hsmc.yaml").read_text())
+    assert max(sliding_zero_dynamics(r, g["a"], g["lambda1"], g["lambda2"]).real) < -1.0
+
+
+def test_hsmc_rejects_the_impulse_train_in_process():
+    from twbr_ros.disturbance import Impulse
+
+    log = run_loop(law("hsmc"), PlantConfig(torque_limit=50.0), lambda t, s: Reference(), 10.0, RATE, push=Impulse().force)
+    assert not log.fell
+    assert np.max(np.abs(log.state[:, 3])) < 0.7  # thesis: max pitch 0.6 rad

@@ -59,8 +59,8 @@ def _cmd_run(ns: argparse.Namespace) -> int:
 
 
 def _cmd_demo(ns: argparse.Namespace) -> int:
-    ns.scenario, ns.controller, ns.seed, ns.realtime, ns.json, ns.single_process = "navigate", "pid", 0, False, False, False
-    ns.out = ns.out or str(Path("bags") / "demo-navigate-pid")
+    ns.scenario, ns.controller, ns.seed, ns.realtime, ns.json, ns.single_process = "navigate_impulse", "hsmc", 0, False, False, False
+    ns.out = ns.out or str(Path("bags") / "demo-navigate_impulse-hsmc")
     return _cmd_run(ns)
 
 
@@ -180,8 +180,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", default="bags/matrix")
     p.add_argument("--seed", type=int, default=0)
     p.set_defaults(func=_cmd_matrix)
-    p = sub.add_parser("demo", help="the README's demo: navigate to (-10, 10) with PID, summary and figure")
-    p.add_argument("--out", help="output directory (default bags/demo-navigate-pid)")
+    p = sub.add_parser("demo", help="the README's demo: navigate to (-10, 10) through the impulse train with HSMC; summary and figure")
+    p.add_argument("--out", help="output directory (default bags/demo-navigate_impulse-hsmc)")
     p.set_defaults(func=_cmd_demo)
     return ap
 

@@ -26,6 +26,29 @@ def affine_terms(robot: RobotParams, alpha: float, v: float, alpha_dot: float, t
     return a0, au - a0, v0, vu - v0, t0, tp - t0
 
 
+def sliding_zero_dynamics(robot: RobotParams, a: float, lambda1: float, lambda2: float) -> np.ndarray:
+    """Eigenvalues of the motion confined to S = a s1 + s2 = 0 about upright rest.
+
+    Eliminating u between the pitch and speed equations leaves alpha_ddot + c v_dot = G alpha
+    (c = -b1/b2, G from the gravity terms); with S = 0 fixing e_x_dot = v, the states
+    (alpha, alpha_dot, e_x) evolve linearly. The aggregated surface is only useful if these
+    eigenvalues have negative real parts: reaching S = 0 then brings pitch and speed error to rest.
+    """
+    f1, b1, f2, b2, _, _ = affine_terms(robot, 0.0, 0.0, 0.0, 0.0)
+    eps = 1e-6
+    f1a, _, f2a, _, _, _ = affine_terms(robot, eps, 0.0, 0.0, 0.0)
+    c = -b1 / b2
+    g = ((f1a - f1) + c * (f2a - f2)) / eps
+    k = 1.0 - c * a
+    m = np.zeros((3, 3))
+    m[0, 1] = 1.0
+    m[1, 0] = -(c * a * lambda1 * lambda2 - g) / k
+    m[1, 1] = -(c * a * lambda2 - c * a * lambda1) / k
+    m[1, 2] = -(c * lambda2**2) / k
+    m[2] = (-a * lambda1, -a, -lambda2)
+    return np.linalg.eigvals(m)
+
+
 HSMC_KEYS = ("lambda1", "lambda2", "lambda3", "a", "eta1", "eta2", "k1", "k2", "boundary_layer", "mass_min", "mass_max", "max_pitch")
 
 
