@@ -63,3 +63,16 @@ def test_lqr_holds_the_ramp_on_the_real_graph():
     out = run_json("ramp", "--controller", "lqr", timeout=180)
     assert out["passed"] and not out["fell"]
     assert out["max_abs_force"] == pytest.approx(20.0)
+
+
+def test_hsmc_rejects_the_whole_impulse_train_on_the_real_graph():
+    out = run_json("impulse", "--controller", "hsmc", timeout=180)
+    assert out["passed"] and not out["fell"]
+    assert out["largest_rejected"] >= 200.0
+    assert out["max_abs_pitch"] < 0.7  # thesis: 0.6 rad
+
+
+def test_hsmc_adaptive_holds_the_ramp_without_running_away():
+    out = run_json("ramp", "--controller", "hsmc_adaptive", timeout=180)
+    assert out["passed"] and not out["fell"]
+    assert abs(out["final_speed"]) < 0.2  # the fixed-gain thesis HSMC's speed diverged here
