@@ -93,6 +93,7 @@ def test_lockstep_messages_frames_stamps_and_rest_readings(graph):
     ex, plant, ctrl = graph()
     assert spin_until(ex, lambda: len(ctrl.imu) >= 60 and len(ctrl.gt) >= 5)
     stamps = [ns(m.header.stamp) for m in ctrl.imu]
+    stamps = stamps[max(i for i, t in enumerate(stamps) if t == 0):]  # sample 0 is re-sent until answered
     assert np.all(np.diff(stamps) == 2_000_000)  # 500 Hz, no gaps, no repeats after start-up
     every = [t for t in stamps[:50] if t % 10_000_000 == 0]  # clock_rate 100 Hz
     assert every and set(every) <= set(ctrl.clock)  # /clock carries the sample times at its rate

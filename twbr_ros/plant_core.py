@@ -15,7 +15,7 @@ import numpy as np
 
 from twbr_ros.model import _generated as gen
 from twbr_ros.model.dynamics import StateIndex as S
-from twbr_ros.model.dynamics import TWBRModel, Wrench, ZERO_WRENCH, initial_state, saturate
+from twbr_ros.model.dynamics import TWBRModel, Wrench, ZERO_WRENCH, initial_state, saturate, wheel_speeds
 from twbr_ros.model.params import RobotParams
 
 JOINT_NAMES = ("left_wheel_joint", "right_wheel_joint")
@@ -194,12 +194,10 @@ class PlantSim:
     def joints(self) -> JointReading:
         """Encoders on the motor shafts: wheel angle and rate relative to the body."""
         s = self.state
+        wl, wr = wheel_speeds(s[S.V], s[S.THETA_DOT], self.config.params)
         return JointReading(
             (s[S.GAMMA_L] - s[S.ALPHA], s[S.GAMMA_R] - s[S.ALPHA]),
-            (
-                (s[S.V] - 0.5 * self.config.params.d * s[S.THETA_DOT]) / self.config.params.r - s[S.ALPHA_DOT],
-                (s[S.V] + 0.5 * self.config.params.d * s[S.THETA_DOT]) / self.config.params.r - s[S.ALPHA_DOT],
-            ),
+            (wl - s[S.ALPHA_DOT], wr - s[S.ALPHA_DOT]),
             self.applied,
         )
 

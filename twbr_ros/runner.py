@@ -16,9 +16,7 @@ from typing import Any, Callable
 import yaml
 
 from twbr_ros.metrics import Trajectory, odom_sample, summarize_fall
-from twbr_ros.planner import circle_target
 from twbr_ros.procs import ProcessGroup, allocate_domain_id, node_env
-from twbr_ros.resources import config_path
 from twbr_ros.scenario import NODE_EXECUTABLES, Scenario
 
 ODOM_RATE = 50.0  # [Hz] odometry -> planner -> cmd_vel rate in scenario runs
@@ -90,17 +88,6 @@ def node_parameters(scn: Scenario, controller: str | None, realtime: bool, seed:
             p.setdefault("publish_rate", ODOM_RATE)
         out[node] = p
     return out
-
-
-def target_function(planner: dict[str, Any]) -> Callable[[float], tuple[float, float]]:
-    """The planner's target as a function of sim time, from its parameters (and its defaults)."""
-    defaults = yaml.safe_load(config_path("planner.yaml").read_text())["planner"]["ros__parameters"]
-    p = {**defaults, **planner}
-    if p["target"] == "circle":
-        c = p["circle_center"]
-        return lambda t: circle_target(t, c[0], c[1], p["circle_radius"], p["circle_speed"], p["circle_phase"])
-    gx, gy = float(p["goal_x"]), float(p["goal_y"])
-    return lambda t: (gx, gy)
 
 
 def run_scenario(

@@ -199,3 +199,14 @@ def hot_subscription(node: Any, msg_type: Any, topic: str, callback: Callable[[A
     from rclpy.event_handler import SubscriptionEventCallbacks
 
     return node.create_subscription(msg_type, topic, callback, qos, event_callbacks=SubscriptionEventCallbacks(use_default_callbacks=False))
+
+
+def diagnostics(node: Any, kind: str, level: Any, message: str, values: dict[str, Any], stamp: Any = None) -> Any:
+    """A DiagnosticArray with one status ``<node name>: <kind>`` carrying ``values`` as strings."""
+    from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+
+    st = DiagnosticStatus(name=f"{node.get_name()}: {kind}", hardware_id="twbr", level=level, message=message)
+    st.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
+    arr = DiagnosticArray(status=[st])
+    arr.header.stamp = stamp if stamp is not None else node.get_clock().now().to_msg()
+    return arr

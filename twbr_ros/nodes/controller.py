@@ -16,7 +16,7 @@ import time
 from typing import Any
 
 import yaml
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Twist, TwistStamped
 from rclpy.node import Node
 from sensor_msgs.msg import Imu, JointState
@@ -25,7 +25,7 @@ from std_msgs.msg import Float64MultiArray
 from twbr_ros.controllers import REGISTRY, ControllerError, Reference, make_controller
 from twbr_ros.estimation import measure
 from twbr_ros.model.params import ParameterError, RobotParams, default_robot_yaml
-from twbr_ros.nodes.common import Param, StartupError, declare_schema, hot_publisher, hot_subscription, run_node, schema_help
+from twbr_ros.nodes.common import Param, StartupError, declare_schema, diagnostics, hot_publisher, hot_subscription, run_node, schema_help
 from twbr_ros.nodes.plant import SENSOR_QOS, _stamp_ns
 from twbr_ros.resources import config_path
 
@@ -209,18 +209,14 @@ class ControllerNode(Node):
             self.pub.publish(Float64MultiArray(data=[tl, tr]))
 
     def _publish_diagnostics(self) -> None:
-        st = DiagnosticStatus(name=f"{self.get_name()}: controller", hardware_id="twbr")
         if self.cmd_stale:
-            st.level, st.message = DiagnosticStatus.WARN, "cmd_vel stale: holding still"
+            level, message = DiagnosticStatus.WARN, "cmd_vel stale: holding still"
         elif self.imu_msg is None:
-            st.level, st.message = DiagnosticStatus.WARN, "no imu yet"
+            level, message = DiagnosticStatus.WARN, "no imu yet"
         else:
-            st.level, st.message = DiagnosticStatus.OK, f"{self.p['controller']} running"
-        values = {"controller": self.p["controller"], "last_rejection": self.last_rejection, **{k: str(v) for k, v in self.counts.items()}}
-        st.values = [KeyValue(key=k, value=v) for k, v in values.items()]
-        arr = DiagnosticArray(status=[st])
-        arr.header.stamp = self.get_clock().now().to_msg()
-        self.pub_diag.publish(arr)
+            level, message = DiagnosticStatus.OK, f"{self.p['controller']} running"
+        values = {"controller": self.p["controller"], "last_rejection": self.last_rejection, **self.counts}
+        self.pub_diag.publish(diagnostics(self, "controller", level, message, values))
 
 
 def main(args: list[str] | None = None) -> int:

@@ -8,13 +8,13 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PointStamped, PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
 
 from twbr_ros.metrics import yaw_pitch_from_quaternion
-from twbr_ros.nodes.common import Param, StartupError, declare_schema, run_node, schema_help
+from twbr_ros.nodes.common import Param, StartupError, declare_schema, diagnostics, run_node, schema_help
 from twbr_ros.nodes.plant import _stamp_ns
 from twbr_ros.planner import APFConfig, APFPlanner, Obstacle, circle_target
 
@@ -119,14 +119,9 @@ class PlannerNode(Node):
             self.pub.publish(tw)
 
     def _publish_diagnostics(self) -> None:
-        st = DiagnosticStatus(name=f"{self.get_name()}: planner", hardware_id="twbr")
-        st.level = DiagnosticStatus.OK
-        st.message = "goal reached" if self.reached_at is not None else "driving to goal"
+        message = "goal reached" if self.reached_at is not None else "driving to goal"
         values = {"goal_reached": str(self.reached_at is not None).lower(), "reached_time": "" if self.reached_at is None else f"{self.reached_at:.4f}", "distance": f"{self.distance:.4f}"}
-        st.values = [KeyValue(key=k, value=v) for k, v in values.items()]
-        arr = DiagnosticArray(status=[st])
-        arr.header.stamp = self.get_clock().now().to_msg()
-        self.pub_diag.publish(arr)
+        self.pub_diag.publish(diagnostics(self, "planner", DiagnosticStatus.OK, message, values))
 
 
 def main(args: list[str] | None = None) -> int:

@@ -21,7 +21,7 @@ import time
 from typing import Any
 
 import rclpy
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
@@ -30,7 +30,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState
 
 from twbr_ros.model.params import ParameterError, RobotParams, default_robot_yaml
-from twbr_ros.nodes.common import Param, StartupError, declare_schema, hot_publisher, hot_subscription, run_node, schema_help
+from twbr_ros.nodes.common import Param, StartupError, declare_schema, diagnostics, hot_publisher, hot_subscription, run_node, schema_help
 from twbr_ros.model.dynamics import saturate
 from twbr_ros.plant_core import PlantConfig, PlantSim, RejectedInput, parse_joint_command
 
@@ -365,15 +365,14 @@ class PlantNode(Node):
     def _publish_diagnostics(self, t_ns: int | None = None) -> None:
         if t_ns is None:
             t_ns = self.k * self.period_ns if self.lockstep else self.get_clock().now().nanoseconds
-        st = DiagnosticStatus(name=f"{self.get_name()}: plant", hardware_id="twbr_sim")
         if self.sim.fallen:
-            st.level, st.message = DiagnosticStatus.ERROR, f"fallen at t={self.sim.fall_time:.3f} s"
+            level, message = DiagnosticStatus.ERROR, f"fallen at t={self.sim.fall_time:.3f} s"
         elif self.timed_out:
-            st.level, st.message = DiagnosticStatus.WARN, "joint_command timed out: zero torque"
+            level, message = DiagnosticStatus.WARN, "joint_command timed out: zero torque"
         elif any(self.counts[k] for k in ("rejected_commands", "rejected_disturbances", "deadline_misses")):
-            st.level, st.message = DiagnosticStatus.WARN, f"inputs rejected or late (last: {self.last_rejection or 'deadline miss'})"
+            level, message = DiagnosticStatus.WARN, f"inputs rejected or late (last: {self.last_rejection or 'deadline miss'})"
         else:
-            st.level, st.message = DiagnosticStatus.OK, "upright"
+            level, message = DiagnosticStatus.OK, "upright"
         s = self.sim.state
         values = {
             "sim_time": f"{self.sim.time:.6f}",
@@ -383,12 +382,11 @@ class PlantNode(Node):
             "applied_torque_left": f"{self.sim.applied[0]:.6f}",
             "applied_torque_right": f"{self.sim.applied[1]:.6f}",
             "last_rejection": self.last_rejection,
-            **{k: str(v) for k, v in self.counts.items()},
+            **self.counts,
         }
-        st.values = [KeyValue(key=k, value=v) for k, v in values.items()]
-        arr = DiagnosticArray(status=[st])
-        _set_stamp(arr.header.stamp, t_ns)
-        self.pub_diag.publish(arr)
+        stamp = Clock().clock
+        _set_stamp(stamp, t_ns)
+        self.pub_diag.publish(diagnostics(self, "plant", level, message, values, stamp))
 
 
 def main(args: list[str] | None = None) -> int:

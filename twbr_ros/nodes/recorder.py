@@ -15,13 +15,13 @@ from datetime import datetime
 from pathlib import Path
 from typing import Any
 
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from twbr_ros.bag import BagError, BagWriter, qos_dict
-from twbr_ros.nodes.common import Param, StartupError, declare_schema, run_node, schema_help
+from twbr_ros.nodes.common import Param, StartupError, declare_schema, diagnostics, run_node, schema_help
 
 SCHEMA = (
     Param("output", "bag directory ('' = bags/rosbag2_<date-time>)", read_only=True),
@@ -141,14 +141,11 @@ class RecorderNode(Node):
                     self.writer.write(topic, now, bytes(taken[0]))
 
     def _publish_diagnostics(self) -> None:
-        st = DiagnosticStatus(name=f"{self.get_name()}: recorder", hardware_id="twbr")
-        st.level = DiagnosticStatus.WARN if self.lost else DiagnosticStatus.OK
-        st.message = f"{self.lost} messages lost" if self.lost else "recording"
+        level = DiagnosticStatus.WARN if self.lost else DiagnosticStatus.OK
+        message = f"{self.lost} messages lost" if self.lost else "recording"
         total = sum(t.count for t in self.writer.topics.values())
-        st.values = [KeyValue(key="messages", value=str(total)), KeyValue(key="topics", value=str(len(self.writer.topics))), KeyValue(key="lost", value=str(self.lost)), KeyValue(key="path", value=str(self.writer.path))]
-        arr = DiagnosticArray(status=[st])
-        arr.header.stamp = self.get_clock().now().to_msg()
-        self.pub_diag.publish(arr)
+        values = {"messages": total, "topics": len(self.writer.topics), "lost": self.lost, "path": self.writer.path}
+        self.pub_diag.publish(diagnostics(self, "recorder", level, message, values))
 
     def close(self) -> None:
         if self.closed:
