@@ -54,6 +54,16 @@ class Derivation:
     omega_jacobian: sp.Matrix
 
 
+def _clean(expr: sp.Expr, theta: sp.Symbol) -> sp.Expr:
+    """Expand and eliminate sin(theta)^2 = 1 - cos(theta)^2: the heading drops out of the reduced
+    equations exactly. Deterministic and cheap, unlike trigsimp (whose factoring is randomized and
+    can run for minutes)."""
+    e = sp.expand(expr)
+    for _ in range(3):
+        e = sp.expand(e.subs(sp.sin(theta) ** 2, 1 - sp.cos(theta) ** 2))
+    return e
+
+
 def derive() -> Derivation:
     """Derive the reduced nonlinear equations from the six-coordinate Lagrangian."""
     t = sp.Symbol("t")
@@ -123,16 +133,15 @@ def derive() -> Derivation:
 
     residual = (s_mat.T * (el - q_gen)).applyfunc(reduce)
     residual = residual.subs({sp.Function("theta")(t): th_s})
-    residual = residual.applyfunc(lambda e: sp.expand(sp.trigsimp(sp.expand(e))))
+    residual = residual.applyfunc(lambda e: _clean(e, th_s))
     nu_dot = (vd, add, thdd)
-    mass = residual.jacobian(sp.Matrix(nu_dot)).applyfunc(sp.simplify)
+    mass = residual.jacobian(sp.Matrix(nu_dot)).applyfunc(lambda e: sp.factor_terms(sp.collect(e, [sp.sin(a_s) ** 2])))
     bias = residual.subs({vd: 0, add: 0, thdd: 0})
     # Disturbance generalized forces enter the right-hand side as Q = (Qv, Q_alpha, Q_theta).
     qv, qa, qth = sp.symbols("Q_v Q_alpha Q_theta")
     rhs = (-bias + sp.Matrix([qv, qa, qth])).applyfunc(lambda e: sp.collect(sp.expand(e), [mu, tau_l, tau_r]))
 
-    energy = reduce(kinetic + potential)
-    energy = sp.simplify(sp.expand(sp.trigsimp(sp.expand(energy))))
+    energy = _clean(reduce(kinetic + potential).subs({sp.Function("theta")(t): th_s}), th_s)
 
     # Jacobians of a body point at height h on the body axis (force) and of the body's angular
     # velocity in the world frame (moment), both with respect to nu: Q = Jp^T F + Jw^T tau.
@@ -156,7 +165,7 @@ def derive() -> Derivation:
         rhs=rhs,
         energy=energy,
         point_height=h,
-        point_jacobian=jp.applyfunc(sp.simplify),
+        point_jacobian=jp.applyfunc(lambda e: _clean(e, th_s)),
         point_accel_world=acc_h,
         omega_jacobian=jw,
     )
@@ -245,7 +254,7 @@ def generate(der: Derivation | None = None) -> str:
         _emit(
             "wrench_to_generalized",
             "alpha, theta, h, f_x, f_y, f_z, m_x, m_y, m_z, p",
-            [sp.simplify(e) for e in qgen],
+            [_clean(e, der.theta) for e in qgen],
             ["Q_v", "Q_alpha", "Q_theta"],
             "Generalized forces of a world-frame force at the body point at height h [m] on the body "
             "axis plus a world-frame moment, through the Jacobians of that point and of the body's "
