@@ -126,6 +126,7 @@ class PlantNode(Node):
         self.counts = {"rejected_commands": 0, "rejected_disturbances": 0, "command_timeouts": 0, "deadline_misses": 0, "late_commands": 0}
         self.last_rejection = ""
         self.timed_out = False
+        self.timeout_ns = 0
         self.exit_code = 0
         self.done = False
 
@@ -195,6 +196,11 @@ class PlantNode(Node):
             self.got_command = tau
             self._try_advance()
         else:
+            # Realtime: a command is only as fresh as the sample it answers. One older than the
+            # command in hand, or answering a sample from before a timeout, is a late arrival.
+            if stamp <= self.command_stamp_ns or (self.timed_out and stamp < self.timeout_ns):
+                self.counts["late_commands"] += 1
+                return
             self.command, self.command_stamp_ns, self.command_wall = tau, stamp, time.monotonic()
 
     def _on_disturbance(self, msg: WrenchStamped) -> None:
@@ -224,6 +230,7 @@ class PlantNode(Node):
         if self.command is not None and not self.timed_out:
             self.counts["command_timeouts"] += 1
             self.timed_out = True
+            self.timeout_ns = now_ns
             self.get_logger().warning(f"joint_command older than {timeout:g} s: applying zero torque")
             self.sim.applied = (0.0, 0.0)
             self._publish_diagnostics()
