@@ -59,6 +59,17 @@ def parse_joint_command(
     return values[0], values[1]
 
 
+def parse_wheel_velocities(names: Sequence[str], velocity: Sequence[float], joints: Sequence[str] = JOINT_NAMES) -> tuple[float, float]:
+    """Encoder rates (left, right) [rad/s] from a joint_states message, or :class:`RejectedInput`."""
+    names = list(names)
+    if len(velocity) != len(names) or any(j not in names for j in joints):
+        raise RejectedInput(f"need velocities for {list(joints)}, got names {names} and {len(velocity)} velocities")
+    vel = tuple(float(velocity[names.index(j)]) for j in joints)
+    if not all(math.isfinite(v) for v in vel):
+        raise RejectedInput(f"non-finite wheel velocity {list(vel)}")
+    return vel[0], vel[1]
+
+
 def wrench_to_world(
     frame: str, force: Sequence[float], moment: Sequence[float], alpha: float, theta: float
 ) -> tuple[np.ndarray, np.ndarray]:

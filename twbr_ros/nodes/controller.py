@@ -27,6 +27,7 @@ from twbr_ros.estimation import measure
 from twbr_ros.model.params import ParameterError, RobotParams, default_robot_yaml
 from twbr_ros.nodes.common import Param, StartupError, declare_schema, diagnostics, hot_publisher, hot_subscription, run_node, schema_help
 from twbr_ros.nodes.plant import SENSOR_QOS, _stamp_ns
+from twbr_ros.plant_core import RejectedInput, parse_wheel_velocities
 from twbr_ros.resources import config_path
 
 SCHEMA = (
@@ -118,15 +119,11 @@ class ControllerNode(Node):
             self._sample_ready(stamp)
 
     def _on_js(self, msg: JointState) -> None:
-        names = list(msg.name)
-        if len(msg.velocity) != len(names) or any(j not in names for j in self.joints):
-            self._reject("rejected_joint_states", f"need velocities for {list(self.joints)}, got names {names} and {len(msg.velocity)} velocities")
+        try:
+            self.js_vel = parse_wheel_velocities(msg.name, msg.velocity, self.joints)
+        except RejectedInput as err:
+            self._reject("rejected_joint_states", str(err))
             return
-        vel = tuple(float(msg.velocity[names.index(j)]) for j in self.joints)
-        if not _finite(*vel):
-            self._reject("rejected_joint_states", "non-finite wheel velocity")
-            return
-        self.js_vel = vel  # type: ignore[assignment]
         self.js_stamp = _stamp_ns(msg.header.stamp)
         if self.p["sync"] == "exact" and self.imu_msg is not None and _stamp_ns(self.imu_msg.header.stamp) == self.js_stamp:
             self._sample_ready(self.js_stamp)

@@ -15,7 +15,7 @@ from twbr_ros.model.params import ParameterError, RobotParams, default_robot_yam
 from twbr_ros.nodes.common import Param, StartupError, declare_schema, hot_subscription, run_node, schema_help
 from twbr_ros.nodes.plant import SENSOR_QOS, _stamp_ns
 from twbr_ros.odometry_core import YAW_SOURCES, DeadReckoning
-from twbr_ros.plant_core import quaternion_yaw_pitch
+from twbr_ros.plant_core import RejectedInput, parse_wheel_velocities, quaternion_yaw_pitch
 
 SCHEMA = (
     Param("yaw_source", "heading from the gyro, the wheels or the IMU orientation", choices=YAW_SOURCES, read_only=True),
@@ -65,14 +65,11 @@ class OdometryNode(Node):
         self._try(stamp)
 
     def _on_js(self, msg: JointState) -> None:
-        names = list(msg.name)
-        if len(msg.velocity) != len(names) or any(j not in names for j in self.joints):
+        try:
+            vel = parse_wheel_velocities(msg.name, msg.velocity, self.joints)
+        except RejectedInput as err:
             self.rejected += 1
-            self.get_logger().warning("rejected joint_states without both wheel velocities", throttle_duration_sec=1.0)
-            return
-        vel = tuple(float(msg.velocity[names.index(j)]) for j in self.joints)
-        if not all(math.isfinite(v) for v in vel):
-            self.rejected += 1
+            self.get_logger().warning(f"rejected joint_states: {err}", throttle_duration_sec=1.0)
             return
         stamp = _stamp_ns(msg.header.stamp)
         self.js_buf[stamp] = vel  # type: ignore[assignment]
